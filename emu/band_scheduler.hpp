@@ -1,0 +1,28 @@
+// The machine's job: render a picture band by band through the frame buffer memory
+// (design.md section 3). For each band the planes are cleared, the band is rendered, and its
+// words are spooled out to the film; at the end the finished 8-bit picture is loaded into the
+// memory for display, two pixels a word.
+#pragma once
+
+#include "framebuffer/band_layout.hpp"
+#include "framebuffer/depth_mapping.hpp"
+#include "framebuffer/film.hpp"
+#include "framebuffer/memory.hpp"
+#include "renderer/render_stats.hpp"
+#include "renderer/scene.hpp"
+
+namespace fb76 {
+
+struct JobResult {
+  Film film;
+  DepthMapping depth;
+  RenderStats stats;
+};
+
+// The memory must hold layout.memory_words() words (the Utah layout: exactly 256 KiB).
+JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory);
+
+// The planes of one band, cleared through the bus: depth to 65535 (farthest), intensity to 0.
+void clear_band(const BandLayout& layout, Memory& memory, RenderStats& stats);
+
+}  // namespace fb76

@@ -1,0 +1,19 @@
+// The band layouts by the names the command line and the docs use.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "framebuffer/band_layout.hpp"
+
+namespace fb76 {
+
+inline std::optional<BandLayout> layout_named(const std::string& name) {
+  if (name == "utah") return BandLayout::utah();
+  if (name == "single-band") return BandLayout::single_band();
+  return std::nullopt;
+}
+
+inline constexpr const char* kLayoutNames = "utah, single-band";
+
+}  // namespace fb76

@@ -1,0 +1,34 @@
+// fb76: the command-line program of the emulated 1976 frame-buffer pipeline.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "emu/render_command.hpp"
+#include "framebuffer/memory.hpp"
+#include "framebuffer/output_file.hpp"
+#include "renderer/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app("fb76: the 1976 Blinn & Newell frame-buffer pipeline, emulated", "fb76");
+  app.require_subcommand(1);
+  fb76::add_render_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const fb76::InputError& e) {
+    std::cerr << "fb76: " << e.what() << '\n';
+    return 1;
+  } catch (const fb76::FileError& e) {
+    std::cerr << "fb76: " << e.what() << '\n';
+    return 1;
+  } catch (const fb76::MemoryTrap& e) {
+    std::cerr << "fb76: emulated machine stopped: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "fb76: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,64 @@
+#include "emu/render_command.hpp"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "emu/band_scheduler.hpp"
+#include "emu/layout_names.hpp"
+#include "framebuffer/memory_image.hpp"
+#include "framebuffer/picture_export.hpp"
+#include "renderer/scene_reader.hpp"
+
+namespace fb76 {
+
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string picture;
+  std::string dump;
+  std::string layout = "utah";
+  std::optional<int> bits;
+  bool stats = false;
+};
+
+void run_render(const RenderOptions& o) {
+  const BandLayout layout = *layout_named(o.layout);
+  const Scene scene = read_scene(o.scene);
+  Memory memory(layout.memory_words());
+  const JobResult job = run_job(scene, layout, memory);
+  export_picture(job.film, job.depth, o.picture, o.bits);
+  if (!o.dump.empty()) save_memory_image(memory, o.dump);
+  if (o.stats) {
+    const MemoryCounters bus = memory.counters();
+    std::cout << "layout                    " << layout.describe() << '\n'
+              << job.stats << "memory word reads         " << bus.word_reads << '\n'
+              << "memory word writes        " << bus.word_writes << '\n'
+              << "depth range (eye space)   " << job.depth.near << " .. " << job.depth.far
+              << " (1 LSB = " << job.depth.lsb() << ")\n";
+  }
+  std::cout << "wrote " << o.picture << (o.dump.empty() ? "" : " and " + o.dump) << '\n';
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene through the frame buffer into a picture");
+  cmd->add_option("scene", options->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", options->picture,
+                  "Picture to write: .png (8-bit), .tif/.tiff (16-bit), .exr (float Y and Z)")
+      ->required();
+  cmd->add_option("--dump", options->dump, "Also write the final memory image (exactly its bytes)");
+  cmd->add_option("--layout", options->layout, std::string("Band layout: ") + kLayoutNames)
+      ->check(CLI::IsMember({"utah", "single-band"}))
+      ->capture_default_str();
+  cmd->add_option("--bits", options->bits, "Bits per pixel of a PNG or TIFF: 8 or 16")
+      ->check(CLI::IsMember({8, 16}));
+  cmd->add_flag("--stats", options->stats, "Print what the render did");
+  cmd->callback([options] { run_render(*options); });
+}
+
+}  // namespace fb76

@@ -1,0 +1,11 @@
+# framebuffer: the 256 KiB memory of 16-bit words, word formats, band layout, dumps, export.
+add_library(fb76_framebuffer
+  band_layout.cpp
+  display_picture.cpp
+  film.cpp
+  memory.cpp
+  memory_image.cpp
+  output_file.cpp
+  picture_export.cpp)
+target_include_directories(fb76_framebuffer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fb76_framebuffer PRIVATE fb76_warnings PkgConfig::OIIO)

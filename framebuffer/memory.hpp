@@ -1,0 +1,85 @@
+// The frame buffer memory: 16-bit words addressed by PDP-11 byte address (design.md section 2).
+// Word accesses at odd addresses and beyond the end of memory trap, as on the Unibus.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace fb76 {
+
+using ByteAddress = std::uint32_t;
+using WordIndex = std::uint32_t;
+
+// 0777776 octal is the last word of the 18-bit space; 01000000 octal is 256 KiB.
+inline constexpr ByteAddress kUtahMemoryBytes = 01000000;
+inline constexpr std::size_t kUtahMemoryWords = kUtahMemoryBytes / 2;
+
+std::string octal(ByteAddress address);
+
+// A fault the emulated machine sees (not a host failure).
+class MemoryTrap : public std::runtime_error {
+ public:
+  MemoryTrap(const std::string& what, ByteAddress address)
+      : std::runtime_error(what), address_(address) {}
+  ByteAddress address() const { return address_; }
+
+ private:
+  ByteAddress address_;
+};
+
+class OddAddressTrap : public MemoryTrap {
+ public:
+  explicit OddAddressTrap(ByteAddress address);
+};
+
+class BusTimeoutTrap : public MemoryTrap {
+ public:
+  explicit BusTimeoutTrap(ByteAddress address);
+};
+
+// Counts of word cycles on the memory bus since the last reset.
+struct MemoryCounters {
+  std::uint64_t word_reads = 0;
+  std::uint64_t word_writes = 0;
+};
+
+// One writer thread (the renderer) and any number of reader threads (the viewer). Words are
+// relaxed atomics, so a concurrent reader sees each word either old or new (no data race) and
+// may see a torn picture, as a real display would.
+class Memory {
+ public:
+  explicit Memory(std::size_t words = kUtahMemoryWords);
+
+  std::size_t size_words() const { return size_words_; }
+  std::size_t size_bytes() const { return size_words_ * 2; }
+
+  // A bus cycle: counted, checked for odd and non-existent addresses.
+  std::uint16_t read_word(ByteAddress address);
+  // Only the bits set in lane_mask change: 0x00FF is the low (even) byte, 0xFF00 the high one.
+  void write_word(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask = 0xFFFF);
+  std::uint8_t read_byte(ByteAddress address);
+  void write_byte(ByteAddress address, std::uint8_t value);
+
+  // Looking at the memory from outside the machine (viewer, dumps): not a bus cycle, not
+  // counted, safe from any thread.
+  std::uint16_t peek(WordIndex index) const;
+  void poke(WordIndex index, std::uint16_t value);
+
+  MemoryCounters counters() const;
+  void reset_counters();
+
+ private:
+  WordIndex checked_index(ByteAddress address) const;
+  void count(std::atomic<std::uint64_t>& counter);
+
+  std::size_t size_words_;
+  std::unique_ptr<std::atomic<std::uint16_t>[]> words_;
+  std::atomic<std::uint64_t> reads_{0};
+  std::atomic<std::uint64_t> writes_{0};
+};
+
+}  // namespace fb76

@@ -1,0 +1,20 @@
+// Export of the finished picture with OpenImageIO. The format follows the file extension:
+//   .png          8-bit grey (the display bytes), or 16-bit (the intensity words) when asked;
+//   .tif / .tiff  16-bit grey (the intensity words), or 8-bit when asked;
+//   .exr          float channels Y (intensity) and Z (depth, as stored: 0 near .. 1 far),
+//                 with the depth mapping recorded as attributes fb76:near and fb76:far.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "framebuffer/depth_mapping.hpp"
+#include "framebuffer/film.hpp"
+
+namespace fb76 {
+
+// bits: 8 or 16 for PNG and TIFF; nullopt picks the format's default. Throws FileError.
+void export_picture(const Film& film, const DepthMapping& depth, const std::filesystem::path& path,
+                    std::optional<int> bits = std::nullopt);
+
+}  // namespace fb76

@@ -1,0 +1,70 @@
+#include "renderer/band_renderer.hpp"
+
+#include "renderer/shading.hpp"
+
+namespace fb76 {
+
+namespace {
+
+// The depth test and store of one fragment, in the order the 1976 code did them: read the
+// depth word, compare, and only if nearer shade and write both words. Ties keep what is there.
+class FragmentStore {
+ public:
+  FragmentStore(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
+                RenderStats& stats)
+      : scene_(scene), layout_(layout), first_line_(layout.band_first_line(band)),
+        memory_(memory), stats_(stats) {}
+
+  void store(const ScreenPatchEntry& patch, const Fragment& f) {
+    ++stats_.fragments;
+    const int line = f.y - first_line_;
+    const DepthWord depth = scene_.depth.encode(f.eye_depth);
+    const DepthWord held = DepthWord::from_bits(memory_.read_word(layout_.depth_address(f.x, line)));
+    ++stats_.renderer_words.word_reads;
+    if (!(depth < held)) {
+      ++stats_.depth_test_failures;
+      return;
+    }
+    const IntensityWord intensity = IntensityWord::from_real(shade(patch, f));
+    memory_.write_word(layout_.depth_address(f.x, line), depth.bits());
+    memory_.write_word(layout_.intensity_address(f.x, line), intensity.bits());
+    stats_.renderer_words.word_writes += 2;
+  }
+
+ private:
+  Real shade(const ScreenPatchEntry& patch, const Fragment& f) const {
+    const Vec3 position = patch.world->evaluate(f.u, f.v).position;
+    Vec3 n = patch.world->normal(f.u, f.v);
+    if (glm::dot(n, scene_.projection.to_viewer(position)) < 0) n = -n;
+    return lambert(scene_.scene.light, patch.object->shade, n);
+  }
+
+  const ScreenScene& scene_;
+  const BandLayout& layout_;
+  int first_line_;
+  Memory& memory_;
+  RenderStats& stats_;
+};
+
+}  // namespace
+
+void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
+                 RenderStats& stats) {
+  const int y0 = layout.band_first_line(band), y1 = y0 + layout.band_lines();
+  const PixelWindow window{0, layout.width(), y0, y1};
+  const DepthClip clip = scene.clip();
+  FragmentStore store(scene, layout, band, memory, stats);
+
+  for (const ScreenPatchEntry& patch : scene.patches) {
+    // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
+    if (patch.y_max < y0 + 0.5 || patch.y_min > y1 - 0.5) {
+      ++stats.patches_culled;
+      continue;
+    }
+    ++stats.patches;
+    subdivide(patch.screen, window, clip, stats.subdivision,
+              [&](const Fragment& f) { store.store(patch, f); });
+  }
+}
+
+}  // namespace fb76

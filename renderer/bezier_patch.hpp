@@ -1,0 +1,35 @@
+// A bicubic Bezier patch P(u, v) = sum_i sum_j B_i(u) B_j(v) P[4i + j]: u picks the row of the
+// 4x4 control net, v the column (the convention of the Newell teapot data).
+#pragma once
+
+#include <array>
+
+#include "renderer/real.hpp"
+
+namespace fb76 {
+
+// The cubic Bernstein basis and its derivative at t.
+struct CubicBasis {
+  explicit CubicBasis(Real t);
+  std::array<Real, 4> b;
+  std::array<Real, 4> db;
+};
+
+struct SurfacePoint {
+  Vec3 position;
+  Vec3 du;  // dP/du
+  Vec3 dv;  // dP/dv
+};
+
+struct BezierPatch {
+  std::array<Vec3, 16> p;
+
+  const Vec3& at(int i, int j) const { return p[4 * i + j]; }
+  SurfacePoint evaluate(Real u, Real v) const;
+  // The unit normal dP/dv x dP/du (outward for the teapot data). Where the patch is degenerate
+  // (a collapsed edge: the lid apex, the bottom centre) the normal is that of a point a tiny step
+  // towards the patch's centre, which is the limit of the normal as the point is approached.
+  Vec3 normal(Real u, Real v) const;
+};
+
+}  // namespace fb76

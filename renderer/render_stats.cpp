@@ -1,0 +1,34 @@
+#include "renderer/render_stats.hpp"
+
+#include <iomanip>
+
+namespace fb76 {
+
+std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
+  const auto line = [&os](const char* name, auto value) {
+    os << std::left << std::setw(26) << name << value << '\n';
+  };
+  line("bands", s.bands);
+  line("patches subdivided", s.patches);
+  line("patches culled by band", s.patches_culled);
+  line("subdivision steps", s.subdivision.splits);
+  line("leaves (under a pixel)", s.subdivision.leaves);
+  line("pieces culled", s.subdivision.culled);
+  line("capped subdivisions", s.subdivision.capped);
+  line("newton failures", s.subdivision.newton_failures);
+  line("clipped fragments", s.subdivision.clipped);
+  line("fragments", s.fragments);
+  line("depth-test failures", s.depth_test_failures);
+  line("renderer word reads", s.renderer_words.word_reads);
+  line("renderer word writes", s.renderer_words.word_writes);
+  line("machine word reads", s.machine_words.word_reads);
+  line("machine word writes", s.machine_words.word_writes);
+  line("total word reads", s.total_words().word_reads);
+  line("total word writes", s.total_words().word_writes);
+  os << std::left << std::setw(26) << "wall time" << std::fixed << std::setprecision(1)
+     << s.wall_seconds * 1000 << " ms\n";
+  os.unsetf(std::ios::fixed);
+  return os;
+}
+
+}  // namespace fb76

@@ -1,0 +1,34 @@
+// What a render did, for `fb76 render --stats` and for tests that check the renderer really
+// went through the memory.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+
+#include "framebuffer/memory.hpp"
+#include "renderer/subdivision.hpp"
+
+namespace fb76 {
+
+struct RenderStats {
+  int bands = 0;
+  std::uint64_t patches = 0;         // patch x band pairs subdivided
+  std::uint64_t patches_culled = 0;  // patch x band pairs whose screen bounds miss the band
+  SubdivisionCounts subdivision;
+  std::uint64_t fragments = 0;           // covered pixel centres inside the depth range
+  std::uint64_t depth_test_failures = 0; // fragments behind what the depth plane held
+  // Bus cycles as the renderer and the machine count them, independently of the memory's own
+  // counters (tests compare the two).
+  MemoryCounters renderer_words;  // depth tests and stores
+  MemoryCounters machine_words;   // clearing, spooling and loading the display picture
+  double wall_seconds = 0;
+
+  MemoryCounters total_words() const {
+    return {renderer_words.word_reads + machine_words.word_reads,
+            renderer_words.word_writes + machine_words.word_writes};
+  }
+};
+
+std::ostream& operator<<(std::ostream& os, const RenderStats& s);
+
+}  // namespace fb76

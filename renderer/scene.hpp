@@ -1,0 +1,35 @@
+// What a picture shows: a camera, one directional light with an ambient term, and objects made
+// of bicubic patches already placed in the world.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/bezier_patch.hpp"
+#include "renderer/camera.hpp"
+
+namespace fb76 {
+
+struct SceneObject {
+  std::string name;                  // for messages: the patch file's name
+  std::vector<BezierPatch> patches;  // in world coordinates
+  Real shade = 1;                    // s in i = s (L.N) + ambient
+};
+
+struct Light {
+  Vec3 direction{0, 0, 1};  // unit vector from the surface towards the light
+  Real ambient = 0;
+};
+
+struct Scene {
+  Camera camera;
+  Light light;
+  std::vector<SceneObject> objects;
+  // Depth range of the 16-bit depth words; unset means "set tightly from the scene's bounds".
+  std::optional<Real> near;
+  std::optional<Real> far;
+};
+
+}  // namespace fb76

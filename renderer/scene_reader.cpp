@@ -1,0 +1,213 @@
+#include "renderer/scene_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "renderer/input_error.hpp"
+#include "renderer/newell_format.hpp"
+
+namespace fb76 {
+
+namespace {
+
+// Reads one TOML table of the scene, checking names, types and ranges as it goes.
+class TableReader {
+ public:
+  TableReader(const std::filesystem::path& file, const toml::table& table, std::string context,
+              std::set<std::string> allowed)
+      : file_(file), table_(table), context_(std::move(context)) {
+    for (auto&& [key, node] : table) {
+      if (!allowed.count(std::string(key.str()))) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(node, "unknown key '" + std::string(key.str()) + "' in " + context_ +
+                       ": expected one of " + list);
+      }
+    }
+  }
+
+  bool has(const char* key) const { return table_.contains(key); }
+
+  Real number(const char* key, Real fallback, Real lo, Real hi) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return fallback;
+    return checked_number(*node, key, lo, hi);
+  }
+
+  Vec3 vector(const char* key, Vec3 fallback) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return fallback;
+    const toml::array* a = node->as_array();
+    if (!a || a->size() != 3) fail(*node, where(key) + " must be an array of 3 numbers [x, y, z]");
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) v[i] = checked_number(*a->get(static_cast<std::size_t>(i)), key, -1e30, 1e30);
+    return v;
+  }
+
+  std::string string(const char* key, const std::string& fallback) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return fallback;
+    if (!node->is_string()) fail(*node, where(key) + " must be a string");
+    return std::string(*node->value<std::string>());
+  }
+
+  [[noreturn]] void fail(const toml::node& node, const std::string& what) const {
+    throw InputError(file_, static_cast<int>(node.source().begin.line), what);
+  }
+  [[noreturn]] void fail_at(const char* key, const std::string& what) const {
+    fail(*table_.get(key), what);
+  }
+  std::string where(const char* key) const { return "'" + std::string(key) + "' in " + context_; }
+
+ private:
+  Real checked_number(const toml::node& node, const char* key, Real lo, Real hi) const {
+    if (!node.is_number()) fail(node, where(key) + " must be a number");
+    const Real x = *node.value<double>();
+    if (!std::isfinite(x)) fail(node, where(key) + " must be finite");
+    if (x < lo || x > hi)
+      fail(node, where(key) + " must be from " + format(lo) + " to " + format(hi));
+    return x;
+  }
+  static std::string format(Real x) {
+    std::string s = std::to_string(x);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+    return s;
+  }
+
+  const std::filesystem::path& file_;
+  const toml::table& table_;
+  std::string context_;
+};
+
+const toml::table& subtable(const std::filesystem::path& file, const toml::table& root,
+                            const char* key, bool required) {
+  static const toml::table empty;
+  const toml::node* node = root.get(key);
+  if (!node) {
+    if (required) throw InputError(file, 1, std::string("missing table [") + key + "]");
+    return empty;
+  }
+  if (!node->is_table())
+    throw InputError(file, static_cast<int>(node->source().begin.line),
+                     std::string("'") + key + "' must be a table [" + key + "]");
+  return *node->as_table();
+}
+
+Camera read_camera(const std::filesystem::path& file, const toml::table& t, Scene& scene) {
+  TableReader r(file, t, "[camera]",
+                {"eye", "look_at", "up", "fov", "projection", "height", "near", "far"});
+  Camera c;
+  c.eye = r.vector("eye", c.eye);
+  c.look_at = r.vector("look_at", c.look_at);
+  c.up = r.vector("up", c.up);
+  c.fov_degrees = r.number("fov", c.fov_degrees, 0.01, 179);
+  c.ortho_height = r.number("height", c.ortho_height, 1e-9, 1e30);
+  const std::string projection = r.string("projection", "perspective");
+  if (projection == "perspective") {
+    c.projection = Projection::perspective;
+  } else if (projection == "orthographic") {
+    c.projection = Projection::orthographic;
+  } else {
+    r.fail_at("projection", "unknown projection '" + projection +
+                                "': expected \"perspective\" or \"orthographic\"");
+  }
+  const Vec3 view = c.look_at - c.eye;
+  if (glm::length(view) == 0) r.fail_at(r.has("look_at") ? "look_at" : "eye", "look_at must differ from eye");
+  if (glm::length(glm::cross(view, c.up)) <= 1e-9 * glm::length(view) * glm::length(c.up))
+    r.fail_at(r.has("up") ? "up" : "eye", "up must not be parallel to the view direction");
+  if (r.has("near")) scene.near = r.number("near", 0, -1e30, 1e30);
+  if (r.has("far")) scene.far = r.number("far", 0, -1e30, 1e30);
+  if (scene.near && scene.far && *scene.far <= *scene.near)
+    r.fail_at("far", "far must be greater than near");
+  if (c.projection == Projection::perspective && scene.near && *scene.near <= 0)
+    r.fail_at("near", "near must be positive for a perspective camera");
+  return c;
+}
+
+Light read_light(const std::filesystem::path& file, const toml::table& t) {
+  TableReader r(file, t, "[light]", {"direction", "ambient"});
+  Light light;
+  const Vec3 d = r.vector("direction", light.direction);
+  if (glm::length(d) == 0) r.fail_at("direction", "light direction must not be zero");
+  light.direction = glm::normalize(d);
+  light.ambient = r.number("ambient", light.ambient, 0, 1);
+  return light;
+}
+
+Mat4 object_transform(const TableReader& r) {
+  const Vec3 translate = r.vector("translate", Vec3(0));
+  const Vec3 rotate = r.vector("rotate", Vec3(0)) * (std::numbers::pi / 180);
+  Vec3 scale(1);
+  if (r.has("scale")) {
+    scale = Vec3(r.number("scale", 1, -1e30, 1e30));  // a single number scales uniformly
+  }
+  auto rotation = [](int axis, Real angle) {
+    Mat4 m(1);
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    m[a][a] = std::cos(angle);
+    m[a][b] = std::sin(angle);
+    m[b][a] = -std::sin(angle);
+    m[b][b] = std::cos(angle);
+    return m;
+  };
+  Mat4 t(1);
+  t[3] = Vec4(translate, 1);
+  Mat4 s(1);
+  s[0][0] = scale.x;
+  s[1][1] = scale.y;
+  s[2][2] = scale.z;
+  return t * rotation(2, rotate.z) * rotation(1, rotate.y) * rotation(0, rotate.x) * s;
+}
+
+SceneObject read_object(const std::filesystem::path& file, const toml::table& t, int number) {
+  const std::string context = "[[object]] number " + std::to_string(number);
+  TableReader r(file, t, context, {"patches", "shade", "translate", "rotate", "scale"});
+  if (!r.has("patches"))
+    throw InputError(file, static_cast<int>(t.source().begin.line),
+                     context + " needs 'patches', the patch file");
+  const std::string name = r.string("patches", "");
+  if (r.has("scale") && r.number("scale", 1, -1e30, 1e30) == 0)
+    r.fail_at("scale", "scale must not be zero");
+
+  SceneObject object;
+  object.name = name;
+  object.shade = r.number("shade", 1, 0, 1);
+  const std::filesystem::path patch_file = file.parent_path() / name;
+  object.patches = read_newell_patches(patch_file);
+  const Mat4 world_from_object = object_transform(r);
+  for (BezierPatch& patch : object.patches)
+    for (Vec3& p : patch.p) p = Vec3(world_from_object * Vec4(p, 1));
+  return object;
+}
+
+}  // namespace
+
+Scene read_scene(const std::filesystem::path& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
+  TableReader top(path, root, "the scene", {"camera", "light", "object"});
+
+  Scene scene;
+  scene.camera = read_camera(path, subtable(path, root, "camera", true), scene);
+  scene.light = read_light(path, subtable(path, root, "light", false));
+
+  const toml::node* objects = root.get("object");
+  if (!objects) throw InputError(path, 1, "no [[object]]: a scene needs at least one object");
+  const toml::array* list = objects->as_array();
+  if (!list || !list->is_array_of_tables())
+    top.fail(*objects, "'object' must be an array of tables [[object]]");
+  int number = 0;
+  for (const toml::node& node : *list) scene.objects.push_back(read_object(path, *node.as_table(), ++number));
+  return scene;
+}
+
+}  // namespace fb76

@@ -1,0 +1,288 @@
+#include "renderer/subdivision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "renderer/bezier_patch.hpp"
+
+namespace fb76 {
+
+SubdivisionCounts& SubdivisionCounts::operator+=(const SubdivisionCounts& o) {
+  splits += o.splits;
+  leaves += o.leaves;
+  culled += o.culled;
+  capped += o.capped;
+  newton_failures += o.newton_failures;
+  clipped += o.clipped;
+  return *this;
+}
+
+namespace {
+
+// A piece of the patch: its own net and the square of patch parameters it stands for.
+struct Piece {
+  ScreenPatch net;
+  Real u0, v0, du, dv;
+  int level_u, level_v;
+};
+
+enum class Axis { u, v };
+
+Vec4& at(ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
+const Vec4& at(const ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
+
+// de Casteljau at t = 1/2 of the cubic a0..a3 into a0..a3 (first half) and b0..b3 (second).
+void split_cubic(Vec4& a0, Vec4& a1, Vec4& a2, Vec4& a3, Vec4& b0, Vec4& b1, Vec4& b2, Vec4& b3) {
+  const Vec4 m01 = (a0 + a1) * Real(0.5), m12 = (a1 + a2) * Real(0.5), m23 = (a2 + a3) * Real(0.5);
+  const Vec4 m012 = (m01 + m12) * Real(0.5), m123 = (m12 + m23) * Real(0.5);
+  const Vec4 mid = (m012 + m123) * Real(0.5);
+  b3 = a3;
+  b2 = m23;
+  b1 = m123;
+  b0 = mid;
+  a1 = m01;
+  a2 = m012;
+  a3 = mid;
+}
+
+// Splits `first` in two along the axis; the second half goes to `second`.
+void split(Piece& first, Piece& second, Axis axis) {
+  second = first;
+  for (int k = 0; k < 4; ++k) {
+    if (axis == Axis::u) {
+      split_cubic(at(first.net, 0, k), at(first.net, 1, k), at(first.net, 2, k), at(first.net, 3, k),
+                  at(second.net, 0, k), at(second.net, 1, k), at(second.net, 2, k), at(second.net, 3, k));
+    } else {
+      split_cubic(at(first.net, k, 0), at(first.net, k, 1), at(first.net, k, 2), at(first.net, k, 3),
+                  at(second.net, k, 0), at(second.net, k, 1), at(second.net, k, 2), at(second.net, k, 3));
+    }
+  }
+  if (axis == Axis::u) {
+    first.du = second.du = first.du * Real(0.5);
+    second.u0 = first.u0 + first.du;
+    ++first.level_u;
+    ++second.level_u;
+  } else {
+    first.dv = second.dv = first.dv * Real(0.5);
+    second.v0 = first.v0 + first.dv;
+    ++first.level_v;
+    ++second.level_v;
+  }
+}
+
+struct ScreenBounds {
+  Real x_min, x_max, y_min, y_max;
+};
+
+ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen) {
+  ScreenBounds b{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest(),
+                 std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest()};
+  for (int k = 0; k < 16; ++k) {
+    const Vec4& q = net.p[k];
+    screen[k] = Vec2(q.x / q.w, q.y / q.w);
+    b.x_min = std::min(b.x_min, screen[k].x);
+    b.x_max = std::max(b.x_max, screen[k].x);
+    b.y_min = std::min(b.y_min, screen[k].y);
+    b.y_max = std::max(b.y_max, screen[k].y);
+  }
+  return b;
+}
+
+// Length of the control polygon along each axis (the longest row or column), in pixels.
+Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
+  Real longest = 0;
+  for (int k = 0; k < 4; ++k) {
+    Real length = 0;
+    for (int m = 0; m < 3; ++m) {
+      const Vec2 d = axis == Axis::u ? s[4 * (m + 1) + k] - s[4 * m + k] : s[4 * k + m + 1] - s[4 * k + m];
+      length += std::max(std::abs(d.x), std::abs(d.y));
+    }
+    longest = std::max(longest, length);
+  }
+  return longest;
+}
+
+// Variation of W along each axis, to split a piece that reaches behind the eye where it matters.
+Real w_variation(const ScreenPatch& n, Axis axis) {
+  Real v = 0;
+  for (int k = 0; k < 4; ++k)
+    v = std::max(v, axis == Axis::u ? std::abs(at(n, 3, k).w - at(n, 0, k).w)
+                                    : std::abs(at(n, k, 3).w - at(n, k, 0).w));
+  return v;
+}
+
+// True when a.q + b < 0 at every control point q. The piece is a polynomial patch in (X, Y, E, W)
+// and lies in its control points' convex hull, so a.q + b < 0 then holds on all of it.
+bool all_outside(const ScreenPatch& n, const Vec4& a, Real b) {
+  for (const Vec4& q : n.p)
+    if (glm::dot(a, q) + b >= 0) return false;
+  return true;
+}
+
+// A piece that cannot reach a pixel centre of the window, or any depth inside [near, far].
+// The side tests are written X - x0 W >= 0 and so hold for points behind the eye too.
+bool outside_view(const ScreenPatch& n, const PixelWindow& w, const DepthClip& clip) {
+  const Real x0 = w.x_begin + Real(0.5), x1 = w.x_end - Real(0.5);
+  const Real y0 = w.y_begin + Real(0.5), y1 = w.y_end - Real(0.5);
+  return all_outside(n, Vec4(0, 0, 1, 0), -clip.near) ||  // E < near
+         all_outside(n, Vec4(0, 0, -1, 0), clip.far) ||   // E > far
+         all_outside(n, Vec4(1, 0, 0, -x0), 0) || all_outside(n, Vec4(-1, 0, 0, x1), 0) ||
+         all_outside(n, Vec4(0, 1, 0, -y0), 0) || all_outside(n, Vec4(0, -1, 0, y1), 0);
+}
+
+// The homogeneous point and its partial derivatives at (s, t) of a net.
+struct NetPoint {
+  Vec4 q, qs, qt;
+};
+
+NetPoint evaluate(const ScreenPatch& n, Real s, Real t) {
+  const CubicBasis bs(s), bt(t);
+  NetPoint r{Vec4(0), Vec4(0), Vec4(0)};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const Vec4& q = at(n, i, j);
+      r.q += (bs.b[i] * bt.b[j]) * q;
+      r.qs += (bs.db[i] * bt.b[j]) * q;
+      r.qt += (bs.b[i] * bt.db[j]) * q;
+    }
+  }
+  return r;
+}
+
+enum class Solve { inside, outside, failed };
+
+// Newton's method for screen(P(s, t)) = c on a leaf, from the leaf's centre. A leaf is under a
+// pixel and nearly affine, so it converges in two or three steps except at a fold of the image
+// (the silhouette) or at a collapsed edge, where it may fail; those are counted.
+Solve solve_centre(const ScreenPatch& n, Vec2 c, Real& s, Real& t, Real& eye_depth) {
+  constexpr int kMaxSteps = 12;
+  constexpr Real kEdge = 1e-9;  // a centre on a shared edge belongs to both leaves
+  s = t = Real(0.5);
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const NetPoint p = evaluate(n, s, t);
+    if (!(p.q.w > 0)) return Solve::failed;
+    const Real iw = 1 / p.q.w;
+    const Vec2 screen(p.q.x * iw, p.q.y * iw);
+    // d(X/W) = (dX - (X/W) dW) / W
+    const Vec2 ds((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
+    const Vec2 dt((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
+    const Real det = ds.x * dt.y - ds.y * dt.x;
+    if (!(std::abs(det) > 0)) return Solve::failed;
+    const Vec2 f = screen - c;
+    const Real step_s = (f.x * dt.y - f.y * dt.x) / det;
+    const Real step_t = (ds.x * f.y - ds.y * f.x) / det;
+    s -= step_s;
+    t -= step_t;
+    if (!(std::abs(s - 0.5) < 4 && std::abs(t - 0.5) < 4)) return Solve::outside;  // far away
+    if (std::abs(step_s) < 1e-12 && std::abs(step_t) < 1e-12) {
+      if (s < -kEdge || s > 1 + kEdge || t < -kEdge || t > 1 + kEdge) return Solve::outside;
+      s = std::clamp(s, Real(0), Real(1));
+      t = std::clamp(t, Real(0), Real(1));
+      eye_depth = evaluate(n, s, t).q.z;
+      return Solve::inside;
+    }
+  }
+  return Solve::failed;
+}
+
+class Subdivider {
+ public:
+  Subdivider(const PixelWindow& window, const DepthClip& clip, SubdivisionCounts& counts,
+             const FragmentSink& emit)
+      : window_(window), clip_(clip), counts_(counts), emit_(emit) {}
+
+  void run(const ScreenPatch& patch) {
+    // An explicit stack, never recursion: its depth is bounded by 2 * kMaxLevel + 1 pieces.
+    stack_.clear();
+    stack_.push_back(Piece{patch, 0, 0, 1, 1, 0, 0});
+    while (!stack_.empty()) {
+      Piece piece = stack_.back();
+      stack_.pop_back();
+      visit(piece);
+    }
+  }
+
+ private:
+  void visit(Piece& piece) {
+    if (outside_view(piece.net, window_, clip_)) {
+      ++counts_.culled;
+      return;
+    }
+    // Too close to (or behind) the eye to project: split where W changes most.
+    if (clip_.perspective && min_w(piece.net) < clip_.near * Real(0.5)) {
+      push_halves(piece, w_variation(piece.net, Axis::u) >= w_variation(piece.net, Axis::v)
+                             ? Axis::u : Axis::v);
+      return;
+    }
+    std::array<Vec2, 16> screen;
+    const ScreenBounds b = project_bounds(piece.net, screen);
+    if (b.x_max - b.x_min < 1 && b.y_max - b.y_min < 1) {
+      ++counts_.leaves;
+      cover_centres(piece, b);
+      return;
+    }
+    push_halves(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v) ? Axis::u
+                                                                                           : Axis::v);
+  }
+
+  static Real min_w(const ScreenPatch& n) {
+    Real w = n.p[0].w;
+    for (const Vec4& q : n.p) w = std::min(w, q.w);
+    return w;
+  }
+
+  void push_halves(Piece& piece, Axis axis) {
+    // When the chosen axis is at the cap, try the other one; when both are, give up (counted).
+    if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel)
+      axis = axis == Axis::u ? Axis::v : Axis::u;
+    if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel) {
+      ++counts_.capped;
+      return;
+    }
+    ++counts_.splits;
+    Piece second;
+    split(piece, second, axis);
+    stack_.push_back(second);
+    stack_.push_back(piece);
+  }
+
+  void cover_centres(const Piece& piece, const ScreenBounds& b) {
+    const int x_first = std::max(window_.x_begin, static_cast<int>(std::ceil(b.x_min - 0.5)));
+    const int x_last = std::min(window_.x_end - 1, static_cast<int>(std::floor(b.x_max - 0.5)));
+    const int y_first = std::max(window_.y_begin, static_cast<int>(std::ceil(b.y_min - 0.5)));
+    const int y_last = std::min(window_.y_end - 1, static_cast<int>(std::floor(b.y_max - 0.5)));
+    for (int y = y_first; y <= y_last; ++y) {
+      for (int x = x_first; x <= x_last; ++x) {
+        Real s, t, eye_depth;
+        switch (solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), s, t, eye_depth)) {
+          case Solve::failed: ++counts_.newton_failures; break;
+          case Solve::outside: break;
+          case Solve::inside:
+            if (eye_depth < clip_.near || eye_depth > clip_.far) {
+              ++counts_.clipped;
+            } else {
+              emit_(Fragment{x, y, piece.u0 + s * piece.du, piece.v0 + t * piece.dv, eye_depth});
+            }
+            break;
+        }
+      }
+    }
+  }
+
+  const PixelWindow& window_;
+  const DepthClip& clip_;
+  SubdivisionCounts& counts_;
+  const FragmentSink& emit_;
+  std::vector<Piece> stack_;
+};
+
+}  // namespace
+
+void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+               SubdivisionCounts& counts, const FragmentSink& emit) {
+  Subdivider(window, clip, counts, emit).run(patch);
+}
+
+}  // namespace fb76

@@ -1,0 +1,64 @@
+// Catmull's recursive subdivision (Catmull 1974; Blinn & Newell 1976, "Introduction"): split a
+// patch until the image of each piece is smaller than a picture element, then find the pixel
+// centres each piece covers.
+//
+// The control net is split in homogeneous screen coordinates (X, Y, E, W), so the pieces are
+// exact pieces of the perspective image (a rational patch), not of an approximation. A leaf
+// covers the centre c when the equation screen(P(s, t)) = c has a solution (s, t) inside the
+// leaf's parameter square; it is solved by Newton's method on the leaf's own net. The leaves
+// tile the parameter square exactly (their edges are dyadic numbers), so every centre inside
+// the surface's image is found by the leaf that holds its preimage: no cracks between pieces
+// subdivided to different depths, and no pixel written twice except on a shared edge.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+
+#include "renderer/real.hpp"
+
+namespace fb76 {
+
+// A bicubic net in homogeneous screen coordinates, rows along u as in BezierPatch.
+struct ScreenPatch {
+  std::array<Vec4, 16> p;
+};
+
+// The pixels a subdivision may write: columns [x_begin, x_end), rows [y_begin, y_end).
+struct PixelWindow {
+  int x_begin, x_end, y_begin, y_end;
+};
+
+// Surface points with eye depth outside [near, far] are clipped.
+struct DepthClip {
+  Real near, far;
+  bool perspective;  // W = E; otherwise W = 1
+};
+
+struct Fragment {
+  int x, y;        // the pixel whose centre is covered
+  Real u, v;       // the patch parameters of the surface point seen at that centre
+  Real eye_depth;  // its eye-space distance along the view axis
+};
+
+struct SubdivisionCounts {
+  std::uint64_t splits = 0;           // nets split in two
+  std::uint64_t leaves = 0;           // pieces under a pixel
+  std::uint64_t culled = 0;           // pieces dropped whole: outside the window or depth range
+  std::uint64_t capped = 0;           // pieces dropped at the depth cap (kMaxLevel splits)
+  std::uint64_t newton_failures = 0;  // centres near a leaf where Newton did not converge
+  std::uint64_t clipped = 0;          // covered centres outside [near, far]
+
+  SubdivisionCounts& operator+=(const SubdivisionCounts& o);
+};
+
+// At most this many halvings in each parameter: 2^-24 of a patch is far below any pixel of a
+// 512x512 picture, so only degenerate input (a patch that never shrinks on screen) reaches it.
+inline constexpr int kMaxLevel = 24;
+
+using FragmentSink = std::function<void(const Fragment&)>;
+
+void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+               SubdivisionCounts& counts, const FragmentSink& emit);
+
+}  // namespace fb76

@@ -38,7 +38,8 @@ void clear_band(const BandLayout& layout, Memory& memory, RenderStats& stats) {
   stats.machine_words.word_writes += 2 * layout.plane_words();
 }
 
-JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory) {
+JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
+                  const StoreObserver* observer) {
   if (memory.size_words() < layout.memory_words())
     throw std::invalid_argument("the layout " + layout.describe() + " does not fit a memory of " +
                                 std::to_string(memory.size_bytes()) + " bytes");
@@ -48,7 +49,7 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory) 
 
   for (int band = 0; band < layout.band_count(); ++band) {
     clear_band(layout, memory, job.stats);
-    render_band(screen, layout, band, memory, job.stats);
+    render_band(screen, layout, band, memory, job.stats, observer);
     spool_band(layout, band, memory, job.film, job.stats);
     ++job.stats.bands;
   }

@@ -8,6 +8,7 @@
 #include "framebuffer/depth_mapping.hpp"
 #include "framebuffer/film.hpp"
 #include "framebuffer/memory.hpp"
+#include "renderer/band_renderer.hpp"
 #include "renderer/render_stats.hpp"
 #include "renderer/scene.hpp"
 
@@ -20,7 +21,8 @@ struct JobResult {
 };
 
 // The memory must hold layout.memory_words() words (the Utah layout: exactly 256 KiB).
-JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory);
+JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
+                  const StoreObserver* observer = nullptr);
 
 // The planes of one band, cleared through the bus: depth to 65535 (farthest), intensity to 0.
 void clear_band(const BandLayout& layout, Memory& memory, RenderStats& stats);

@@ -1,6 +1,8 @@
 // How eye-space depth becomes a depth word (design.md section 4): linear between a near and a
-// far plane, d = (z - near) / (far - near), stored as UNORM16. Linear depth gives the same
-// absolute precision, (far - near) / 65535, at every distance.
+// far plane, stored as UNORM16. Linear depth gives the same absolute precision at every
+// distance. Code 65535 is the cleared value, "nothing here", and a fragment must be strictly
+// nearer than what is held to be stored; so the range [near, far] maps onto codes 0 to 65534,
+// and a surface point exactly on the far plane is still drawn.
 #pragma once
 
 #include "framebuffer/word.hpp"
@@ -11,11 +13,14 @@ struct DepthMapping {
   double near = 0.0;  // eye-space distance along the view axis at code 0
   double far = 1.0;   // ... and at code 65535
 
+  static constexpr double kTopCode = DepthWord::max_code - 1;
+
   DepthWord encode(double eye_depth) const {
-    return DepthWord::from_real((eye_depth - near) / (far - near));
+    return DepthWord::from_real((eye_depth - near) / (far - near) * (kTopCode / DepthWord::max_code));
   }
-  double decode(DepthWord word) const { return near + word.to_real() * (far - near); }
-  double lsb() const { return (far - near) / DepthWord::max_code; }
+  double decode(DepthWord word) const { return near + word.bits() * lsb(); }
+  // The eye-space depth of one code step.
+  double lsb() const { return (far - near) / kTopCode; }
 };
 
 }  // namespace fb76

@@ -11,11 +11,12 @@ namespace {
 class FragmentStore {
  public:
   FragmentStore(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                RenderStats& stats)
+                RenderStats& stats, const StoreObserver* observer)
       : scene_(scene), layout_(layout), first_line_(layout.band_first_line(band)),
-        memory_(memory), stats_(stats) {}
+        memory_(memory), stats_(stats), observer_(observer) {}
 
-  void store(const ScreenPatchEntry& patch, const Fragment& f) {
+  void store(std::size_t index, const Fragment& f) {
+    const ScreenPatchEntry& patch = scene_.patches[index];
     ++stats_.fragments;
     const int line = f.y - first_line_;
     const DepthWord depth = scene_.depth.encode(f.eye_depth);
@@ -25,18 +26,19 @@ class FragmentStore {
       ++stats_.depth_test_failures;
       return;
     }
-    const IntensityWord intensity = IntensityWord::from_real(shade(patch, f));
+    const Vec3 n = normal_towards_viewer(patch, f);
+    const IntensityWord intensity = IntensityWord::from_real(lambert(scene_.scene.light, patch.object->shade, n));
     memory_.write_word(layout_.depth_address(f.x, line), depth.bits());
     memory_.write_word(layout_.intensity_address(f.x, line), intensity.bits());
     stats_.renderer_words.word_writes += 2;
+    if (observer_) (*observer_)(StoredFragment{f.x, f.y, index, f.u, f.v, n, f.eye_depth, depth, intensity});
   }
 
  private:
-  Real shade(const ScreenPatchEntry& patch, const Fragment& f) const {
+  Vec3 normal_towards_viewer(const ScreenPatchEntry& patch, const Fragment& f) const {
     const Vec3 position = patch.world->evaluate(f.u, f.v).position;
-    Vec3 n = patch.world->normal(f.u, f.v);
-    if (glm::dot(n, scene_.projection.to_viewer(position)) < 0) n = -n;
-    return lambert(scene_.scene.light, patch.object->shade, n);
+    const Vec3 n = patch.world->normal(f.u, f.v);
+    return glm::dot(n, scene_.projection.to_viewer(position)) < 0 ? -n : n;
   }
 
   const ScreenScene& scene_;
@@ -44,18 +46,20 @@ class FragmentStore {
   int first_line_;
   Memory& memory_;
   RenderStats& stats_;
+  const StoreObserver* observer_;
 };
 
 }  // namespace
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                 RenderStats& stats) {
+                 RenderStats& stats, const StoreObserver* observer) {
   const int y0 = layout.band_first_line(band), y1 = y0 + layout.band_lines();
   const PixelWindow window{0, layout.width(), y0, y1};
   const DepthClip clip = scene.clip();
-  FragmentStore store(scene, layout, band, memory, stats);
+  FragmentStore store(scene, layout, band, memory, stats, observer);
 
-  for (const ScreenPatchEntry& patch : scene.patches) {
+  for (std::size_t index = 0; index < scene.patches.size(); ++index) {
+    const ScreenPatchEntry& patch = scene.patches[index];
     // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
     if (patch.y_max < y0 + 0.5 || patch.y_min > y1 - 0.5) {
       ++stats.patches_culled;
@@ -63,7 +67,7 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, M
     }
     ++stats.patches;
     subdivide(patch.screen, window, clip, stats.subdivision,
-              [&](const Fragment& f) { store.store(patch, f); });
+              [&](const Fragment& f) { store.store(index, f); });
   }
 }
 

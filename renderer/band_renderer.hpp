@@ -3,6 +3,8 @@
 // through it (design.md section 1): the renderer holds no picture of its own.
 #pragma once
 
+#include <functional>
+
 #include "framebuffer/band_layout.hpp"
 #include "framebuffer/memory.hpp"
 #include "renderer/render_stats.hpp"
@@ -10,8 +12,20 @@
 
 namespace fb76 {
 
+// What one store wrote, for tests and tools that look over the renderer's shoulder.
+struct StoredFragment {
+  int x, y;           // pixel of the picture
+  std::size_t patch;  // in scene order: the objects in turn, each one's patches in file order
+  Real u, v;
+  Vec3 normal;        // unit, turned towards the viewer: the one the shading used
+  Real eye_depth;
+  DepthWord depth;
+  IntensityWord intensity;
+};
+using StoreObserver = std::function<void(const StoredFragment&)>;
+
 // Assumes the band's planes hold what the caller wants tested against (normally cleared).
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                 RenderStats& stats);
+                 RenderStats& stats, const StoreObserver* observer = nullptr);
 
 }  // namespace fb76

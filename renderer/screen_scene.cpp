@@ -1,6 +1,7 @@
 #include "renderer/screen_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace fb76 {
@@ -15,7 +16,10 @@ DepthMapping tight_depth_range(const Scene& scene, const ScreenProjection& proje
         hi = std::max(hi, z);
       }
   if (scene.objects.empty()) lo = 0, hi = 1;
-  DepthMapping d{scene.near.value_or(lo), scene.far.value_or(hi)};
+  // Evaluating the surface at an extreme control point (a corner) may round a hair beyond it:
+  // pad the bounds by far less than a depth code so that such a point is not clipped.
+  const Real pad = 1e-9 * (hi - lo + std::abs(hi) + std::abs(lo));
+  DepthMapping d{scene.near.value_or(lo - pad), scene.far.value_or(hi + pad)};
   if (projection.projection() == Projection::perspective) {
     // Nothing at or behind the eye can be projected: keep near a little in front of it.
     const Real floor = std::max(d.far, Real(1)) * 1e-4;

@@ -153,38 +153,49 @@ NetPoint evaluate(const ScreenPatch& n, Real s, Real t) {
 
 enum class Solve { inside, outside, failed };
 
-// Newton's method for screen(P(s, t)) = c on a leaf, from the leaf's centre. A leaf is under a
-// pixel and nearly affine, so it converges in two or three steps except at a fold of the image
-// (the silhouette) or at a collapsed edge, where it may fail; those are counted.
-Solve solve_centre(const ScreenPatch& n, Vec2 c, Real& s, Real& t, Real& eye_depth) {
-  constexpr int kMaxSteps = 12;
+bool in_unit_square(Real s, Real t, Real margin) {
+  return s >= -margin && s <= 1 + margin && t >= -margin && t <= 1 + margin;
+}
+
+// Newton's method for screen(P(s, t)) = c on a leaf, from `start`. A leaf is under a pixel and
+// nearly affine, so this converges in two or three steps, except near a fold of the image (a
+// silhouette), where convergence slows to linear: there a point whose residual is under
+// kFoldResidual pixels is taken as the answer. What is left is counted as a failure.
+Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, Real& s, Real& t, Real& eye_depth) {
+  constexpr int kMaxSteps = 40;
   constexpr Real kEdge = 1e-9;  // a centre on a shared edge belongs to both leaves
-  s = t = Real(0.5);
+  constexpr Real kFoldResidual = 1e-3;
+  s = start.x;
+  t = start.y;
+  Real residual = std::numeric_limits<Real>::max();
   for (int step = 0; step < kMaxSteps; ++step) {
     const NetPoint p = evaluate(n, s, t);
     if (!(p.q.w > 0)) return Solve::failed;
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
+    const Vec2 f = screen - c;
+    residual = std::max(std::abs(f.x), std::abs(f.y));
     // d(X/W) = (dX - (X/W) dW) / W
     const Vec2 ds((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     const Vec2 dt((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     const Real det = ds.x * dt.y - ds.y * dt.x;
-    if (!(std::abs(det) > 0)) return Solve::failed;
-    const Vec2 f = screen - c;
+    if (!(std::abs(det) > 0)) break;
     const Real step_s = (f.x * dt.y - f.y * dt.x) / det;
     const Real step_t = (ds.x * f.y - ds.y * f.x) / det;
     s -= step_s;
     t -= step_t;
-    if (!(std::abs(s - 0.5) < 4 && std::abs(t - 0.5) < 4)) return Solve::outside;  // far away
+    if (!in_unit_square(s, t, 3)) return Solve::outside;  // heading for another leaf's point
     if (std::abs(step_s) < 1e-12 && std::abs(step_t) < 1e-12) {
-      if (s < -kEdge || s > 1 + kEdge || t < -kEdge || t > 1 + kEdge) return Solve::outside;
-      s = std::clamp(s, Real(0), Real(1));
-      t = std::clamp(t, Real(0), Real(1));
-      eye_depth = evaluate(n, s, t).q.z;
-      return Solve::inside;
+      residual = 0;
+      break;
     }
   }
-  return Solve::failed;
+  if (residual > kFoldResidual) return in_unit_square(s, t, 0.5) ? Solve::failed : Solve::outside;
+  if (!in_unit_square(s, t, kEdge)) return Solve::outside;
+  s = std::clamp(s, Real(0), Real(1));
+  t = std::clamp(t, Real(0), Real(1));
+  eye_depth = evaluate(n, s, t).q.z;
+  return Solve::inside;
 }
 
 class Subdivider {
@@ -220,7 +231,7 @@ class Subdivider {
     const ScreenBounds b = project_bounds(piece.net, screen);
     if (b.x_max - b.x_min < 1 && b.y_max - b.y_min < 1) {
       ++counts_.leaves;
-      cover_centres(piece, b);
+      cover_centres(piece, b, screen);
       return;
     }
     push_halves(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v) ? Axis::u
@@ -248,27 +259,61 @@ class Subdivider {
     stack_.push_back(piece);
   }
 
-  void cover_centres(const Piece& piece, const ScreenBounds& b) {
+  void cover_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen) {
     const int x_first = std::max(window_.x_begin, static_cast<int>(std::ceil(b.x_min - 0.5)));
     const int x_last = std::min(window_.x_end - 1, static_cast<int>(std::floor(b.x_max - 0.5)));
     const int y_first = std::max(window_.y_begin, static_cast<int>(std::ceil(b.y_min - 0.5)));
     const int y_last = std::min(window_.y_end - 1, static_cast<int>(std::floor(b.y_max - 0.5)));
+    if (x_first > x_last || y_first > y_last) return;
+    // Where the image of the leaf may fold over itself (a silhouette runs through it), one
+    // centre can have two preimages in the leaf, and Newton from the middle may find only the
+    // one outside: start from the four quarters as well and keep every distinct answer.
+    static constexpr std::array<Vec2, 5> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
+                                                    Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
+    const std::size_t starts = may_fold(screen) ? kStarts.size() : 1;
     for (int y = y_first; y <= y_last; ++y) {
       for (int x = x_first; x <= x_last; ++x) {
-        Real s, t, eye_depth;
-        switch (solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), s, t, eye_depth)) {
-          case Solve::failed: ++counts_.newton_failures; break;
-          case Solve::outside: break;
-          case Solve::inside:
-            if (eye_depth < clip_.near || eye_depth > clip_.far) {
-              ++counts_.clipped;
-            } else {
-              emit_(Fragment{x, y, piece.u0 + s * piece.du, piece.v0 + t * piece.dv, eye_depth});
-            }
-            break;
+        std::array<Vec2, kStarts.size()> found;
+        std::size_t found_count = 0;
+        bool failed = false;
+        for (std::size_t k = 0; k < starts; ++k) {
+          Real s, t, eye_depth;
+          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], s, t, eye_depth);
+          failed = failed || r == Solve::failed;
+          if (r != Solve::inside) continue;
+          const Vec2 st(s, t);
+          if (std::any_of(found.begin(), found.begin() + found_count,
+                          [&](const Vec2& o) { return glm::length(o - st) < 1e-6; }))
+            continue;
+          found[found_count++] = st;
+          emit_centre(piece, x, y, st, eye_depth);
         }
+        if (failed && found_count == 0) ++counts_.newton_failures;
       }
     }
+  }
+
+  void emit_centre(const Piece& piece, int x, int y, Vec2 st, Real eye_depth) {
+    if (eye_depth < clip_.near || eye_depth > clip_.far) {
+      ++counts_.clipped;
+      return;
+    }
+    emit_(Fragment{x, y, piece.u0 + st.x * piece.du, piece.v0 + st.y * piece.dv, eye_depth});
+  }
+
+  // The sign of the Jacobian at each corner of a rational patch is that of the cross product of
+  // the control-polygon edges leaving it; differing signs (or a zero: a collapsed edge) mean the
+  // image may fold inside the leaf.
+  static bool may_fold(const std::array<Vec2, 16>& p) {
+    const auto corner_sign = [&p](int c, int next_u, int next_v) {
+      const Vec2 a = p[next_u] - p[c], b = p[next_v] - p[c];
+      const Real cross = a.x * b.y - a.y * b.x;
+      return cross > 0 ? 1 : cross < 0 ? -1 : 0;
+    };
+    const int s00 = corner_sign(0, 4, 1), s30 = corner_sign(12, 8, 13);
+    const int s03 = corner_sign(3, 7, 2), s33 = corner_sign(15, 11, 14);
+    // Edges taken in the same rotational sense at every corner: 00 (u, v), 30 (-u, v) ...
+    return s00 == 0 || s00 != -s30 || s00 != -s03 || s00 != s33;
   }
 
   const PixelWindow& window_;

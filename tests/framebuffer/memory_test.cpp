@@ -1,0 +1,120 @@
+// The memory's bus: addressing, byte lanes, traps and counters (design.md section 2).
+#include "framebuffer/memory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+namespace fb76 {
+namespace {
+
+TEST(Memory, HoldsExactly256KiBOfWords) {
+  Memory m;
+  EXPECT_EQ(m.size_words(), 131072u);
+  EXPECT_EQ(m.size_bytes(), 262144u);
+  m.write_word(0777776, 0123456);  // the last word of the 18-bit space
+  EXPECT_EQ(m.read_word(0777776), 0123456);
+}
+
+TEST(Memory, ByteOrderIsThePdp11s) {
+  Memory m;
+  m.write_word(01000, 0xBEEF);
+  EXPECT_EQ(m.read_byte(01000), 0xEF);  // low byte at the even address
+  EXPECT_EQ(m.read_byte(01001), 0xBE);
+  m.write_byte(01001, 0x12);
+  EXPECT_EQ(m.read_word(01000), 0x12EF);
+  m.write_byte(01000, 0x34);
+  EXPECT_EQ(m.read_word(01000), 0x1234);
+}
+
+TEST(Memory, LaneMaskWritesOnlyItsBits) {
+  Memory m;
+  m.write_word(2, 0xAAAA);
+  m.write_word(2, 0x5555, 0x00FF);
+  EXPECT_EQ(m.read_word(2), 0xAA55);
+  m.write_word(2, 0x1234, 0xFF00);
+  EXPECT_EQ(m.read_word(2), 0x1255);
+  m.write_word(2, 0xFFFF, 0);
+  EXPECT_EQ(m.read_word(2), 0x1255);
+}
+
+TEST(Memory, OddAddressTrapsAndLeavesMemoryUnchanged) {
+  Memory m;
+  m.write_word(0776, 0x1111);
+  m.write_word(01000, 0x2222);
+  const MemoryCounters before = m.counters();
+  try {
+    m.write_word(0777, 0xFFFF);
+    FAIL() << "no trap";
+  } catch (const OddAddressTrap& trap) {
+    EXPECT_EQ(trap.address(), 0777u);
+    EXPECT_STREQ(trap.what(), "odd-address trap: word access at byte address 0777");
+  }
+  EXPECT_THROW(m.read_word(0777), OddAddressTrap);
+  EXPECT_EQ(m.peek(0776 / 2), 0x1111);
+  EXPECT_EQ(m.peek(01000 / 2), 0x2222);
+  EXPECT_EQ(m.counters().word_writes, before.word_writes);  // a trapped cycle is not counted
+  EXPECT_EQ(m.counters().word_reads, before.word_reads);
+}
+
+TEST(Memory, NonExistentAddressTimesOutAndLeavesMemoryUnchanged) {
+  Memory m;
+  for (std::size_t i = 0; i < m.size_words(); ++i) m.poke(static_cast<WordIndex>(i), 0x5A5A);
+  try {
+    m.write_word(01000000, 0);
+    FAIL() << "no trap";
+  } catch (const BusTimeoutTrap& trap) {
+    EXPECT_EQ(trap.address(), 01000000u);
+    EXPECT_STREQ(trap.what(), "bus-timeout trap: no memory at byte address 01000000");
+  }
+  EXPECT_THROW(m.read_word(01000002), BusTimeoutTrap);
+  EXPECT_THROW(m.write_byte(01000001, 0), BusTimeoutTrap);
+  EXPECT_THROW(m.write_word(01000001, 0), OddAddressTrap);  // alignment is checked first
+  for (std::size_t i = 0; i < m.size_words(); ++i) ASSERT_EQ(m.peek(static_cast<WordIndex>(i)), 0x5A5A);
+}
+
+TEST(Memory, BytesAtOddAddressesAreLegal) {
+  Memory m;
+  EXPECT_NO_THROW(m.write_byte(0777777, 0x80));
+  EXPECT_EQ(m.read_byte(0777777), 0x80);
+}
+
+TEST(Memory, CountsEveryWordCycleIncludingByteCycles) {
+  Memory m;
+  m.write_word(0, 1);
+  m.write_byte(3, 2);
+  (void)m.read_word(0);
+  (void)m.read_byte(1);
+  (void)m.peek(5);  // looking from outside is not a bus cycle
+  m.poke(5, 1);
+  EXPECT_EQ(m.counters().word_writes, 2u);
+  EXPECT_EQ(m.counters().word_reads, 2u);
+  m.reset_counters();
+  EXPECT_EQ(m.counters().word_writes, 0u);
+  EXPECT_EQ(m.counters().word_reads, 0u);
+}
+
+// Run under ThreadSanitizer this proves the concurrent reads race-free; in any build it proves a
+// reader sees each word either old or new, never a mix.
+TEST(Memory, AnotherThreadReadsWholeWordsWhileOneWrites) {
+  Memory m;
+  std::atomic<bool> done{false};
+  std::thread reader([&] {
+    while (!done.load()) {
+      for (WordIndex i = 0; i < 1024; ++i) {
+        const std::uint16_t w = m.peek(i);
+        ASSERT_TRUE(w == 0 || w == 0xFFFF || w == 0x00FF) << w;
+      }
+    }
+  });
+  for (int round = 0; round < 200; ++round)
+    for (ByteAddress a = 0; a < 2048; a += 2) {
+      m.write_word(a, round % 2 ? 0xFFFF : 0);
+      m.write_word(a, 0x00FF, 0x00FF);
+    }
+  done = true;
+  reader.join();
+}
+
+}  // namespace
+}  // namespace fb76

@@ -1,0 +1,90 @@
+#include "framebuffer/picture_export.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "framebuffer/output_file.hpp"
+#include "support/temp_dir.hpp"
+
+namespace fb76 {
+namespace {
+
+Film ramp_film() {
+  Film film(64, 32);
+  for (int y = 0; y < film.height; ++y)
+    for (int x = 0; x < film.width; ++x) {
+      film.intensity[film.index(x, y)] = static_cast<std::uint16_t>((x * 1031 + y * 97) % 65536);
+      film.depth[film.index(x, y)] = static_cast<std::uint16_t>(65535 - x * 1000);
+    }
+  return film;
+}
+
+template <class T>
+std::vector<T> read_back(const std::filesystem::path& p, OIIO::TypeDesc type, OIIO::ImageSpec& spec) {
+  auto in = OIIO::ImageInput::open(p.string());
+  EXPECT_TRUE(in) << OIIO::geterror();
+  spec = in->spec();
+  std::vector<T> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, type, pixels.data()));
+  return pixels;
+}
+
+TEST(PictureExport, Png8HoldsTheDisplayBytes) {
+  test::TempDir dir;
+  const Film film = ramp_film();
+  export_picture(film, {}, dir / "p.png");
+  OIIO::ImageSpec spec;
+  const auto pixels = read_back<std::uint8_t>(dir / "p.png", OIIO::TypeDesc::UINT8, spec);
+  EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT8);
+  EXPECT_EQ(pixels, film.display_bytes());
+}
+
+TEST(PictureExport, Png16AndTiffHoldTheIntensityWords) {
+  test::TempDir dir;
+  const Film film = ramp_film();
+  export_picture(film, {}, dir / "p.png", 16);
+  export_picture(film, {}, dir / "p.tif");
+  for (const char* name : {"p.png", "p.tif"}) {
+    OIIO::ImageSpec spec;
+    const auto pixels = read_back<std::uint16_t>(dir / name, OIIO::TypeDesc::UINT16, spec);
+    EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT16) << name;
+    EXPECT_EQ(pixels, film.intensity) << name;
+  }
+}
+
+TEST(PictureExport, ExrHasIntensityAndDepthChannels) {
+  test::TempDir dir;
+  const Film film = ramp_film();
+  export_picture(film, {10.0, 14.0}, dir / "p.exr");
+  OIIO::ImageSpec spec;
+  const auto pixels = read_back<float>(dir / "p.exr", OIIO::TypeDesc::FLOAT, spec);
+  ASSERT_EQ(spec.nchannels, 2);
+  EXPECT_EQ(spec.channelnames[0], "Y");
+  EXPECT_EQ(spec.channelnames[1], "Z");
+  EXPECT_FLOAT_EQ(spec.get_float_attribute("fb76:near"), 10.0f);
+  EXPECT_FLOAT_EQ(spec.get_float_attribute("fb76:far"), 14.0f);
+  for (std::size_t i = 0; i < film.intensity.size(); ++i) {
+    ASSERT_EQ(IntensityWord::from_real(pixels[2 * i]).bits(), film.intensity[i]);
+    ASSERT_EQ(DepthWord::from_real(pixels[2 * i + 1]).bits(), film.depth[i]);
+  }
+}
+
+TEST(PictureExport, FailureLeavesTheOldPictureAndNoTemporaryFile) {
+  test::TempDir dir;
+  { std::ofstream(dir / "old.png") << "previous picture"; }
+  EXPECT_THROW(export_picture(ramp_film(), {}, dir / "old.png", 12), FileError);
+  EXPECT_THROW(export_picture(ramp_film(), {}, dir / "p.bmp"), FileError);
+  EXPECT_THROW(export_picture(ramp_film(), {}, dir / "missing" / "p.png"), FileError);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1u);
+  std::ifstream old(dir / "old.png");
+  std::string text;
+  std::getline(old, text);
+  EXPECT_EQ(text, "previous picture");
+}
+
+}  // namespace
+}  // namespace fb76

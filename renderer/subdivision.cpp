@@ -47,9 +47,11 @@ void split_cubic(Vec4& a0, Vec4& a1, Vec4& a2, Vec4& a3, Vec4& b0, Vec4& b1, Vec
   a3 = mid;
 }
 
-// Splits `first` in two along the axis; the second half goes to `second`.
+// Splits `first` in two along the axis; the second half goes to `second` (all of whose net
+// the de Casteljau step writes, so it is not copied first).
 void split(Piece& first, Piece& second, Axis axis) {
-  second = first;
+  second.u0 = first.u0, second.v0 = first.v0, second.du = first.du, second.dv = first.dv;
+  second.level_u = first.level_u, second.level_v = first.level_v;
   for (int k = 0; k < 4; ++k) {
     if (axis == Axis::u) {
       split_cubic(at(first.net, 0, k), at(first.net, 1, k), at(first.net, 2, k), at(first.net, 3, k),
@@ -90,18 +92,17 @@ ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen
   return b;
 }
 
-// Length of the control polygon along each axis (the longest row or column), in pixels.
+// Total length of the control polygon's rows along each axis (L1 norm, in pixels): which way
+// the piece is longer on screen, for choosing the axis to split.
 Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
-  Real longest = 0;
-  for (int k = 0; k < 4; ++k) {
-    Real length = 0;
+  Real length = 0;
+  const int along = axis == Axis::u ? 4 : 1, across = axis == Axis::u ? 1 : 4;
+  for (int k = 0; k < 4; ++k)
     for (int m = 0; m < 3; ++m) {
-      const Vec2 d = axis == Axis::u ? s[4 * (m + 1) + k] - s[4 * m + k] : s[4 * k + m + 1] - s[4 * k + m];
-      length += std::max(std::abs(d.x), std::abs(d.y));
+      const Vec2 d = s[k * across + (m + 1) * along] - s[k * across + m * along];
+      length += std::abs(d.x) + std::abs(d.y);
     }
-    longest = std::max(longest, length);
-  }
-  return longest;
+  return length;
 }
 
 // Variation of W along each axis, to split a piece that reaches behind the eye where it matters.
@@ -158,43 +159,42 @@ bool in_unit_square(Real s, Real t, Real margin) {
 }
 
 // Newton's method for screen(P(s, t)) = c on a leaf, from `start`. A leaf is under a pixel and
-// nearly affine, so this converges in two or three steps, except near a fold of the image (a
-// silhouette), where convergence slows to linear: there a point whose residual is under
-// kFoldResidual pixels is taken as the answer. What is left is counted as a failure.
-Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, Real& s, Real& t, Real& eye_depth) {
+// nearly affine, so this converges in two or three steps, and a first step that lands well
+// outside the leaf means the centre belongs to a neighbour. Near a fold of the image (a
+// silhouette, `folds`) neither holds: convergence slows to linear, so a point whose residual is
+// under kFoldResidual pixels is taken as the answer; what is left is counted as a failure.
+Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t,
+                   Real& eye_depth) {
   constexpr int kMaxSteps = 40;
-  constexpr Real kEdge = 1e-9;  // a centre on a shared edge belongs to both leaves
-  constexpr Real kFoldResidual = 1e-3;
-  s = start.x;
-  t = start.y;
-  Real residual = std::numeric_limits<Real>::max();
+  constexpr Real kConverged = 1e-9;     // pixels
+  constexpr Real kFoldResidual = 1e-3;  // pixels
+  constexpr Real kEdge = 1e-9;          // a centre on a shared edge belongs to both leaves
+  Vec2 next = start, at = start;
+  Real residual = std::numeric_limits<Real>::max(), depth = 0;
   for (int step = 0; step < kMaxSteps; ++step) {
-    const NetPoint p = evaluate(n, s, t);
+    at = next;
+    const NetPoint p = evaluate(n, at.x, at.y);
     if (!(p.q.w > 0)) return Solve::failed;
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
     const Vec2 f = screen - c;
     residual = std::max(std::abs(f.x), std::abs(f.y));
+    depth = p.q.z;
+    if (residual < kConverged) break;
     // d(X/W) = (dX - (X/W) dW) / W
     const Vec2 ds((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     const Vec2 dt((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     const Real det = ds.x * dt.y - ds.y * dt.x;
     if (!(std::abs(det) > 0)) break;
-    const Real step_s = (f.x * dt.y - f.y * dt.x) / det;
-    const Real step_t = (ds.x * f.y - ds.y * f.x) / det;
-    s -= step_s;
-    t -= step_t;
-    if (!in_unit_square(s, t, 3)) return Solve::outside;  // heading for another leaf's point
-    if (std::abs(step_s) < 1e-12 && std::abs(step_t) < 1e-12) {
-      residual = 0;
-      break;
-    }
+    next = at - Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
+    if (!in_unit_square(next.x, next.y, 3)) return Solve::outside;  // another leaf's point
+    if (!folds && !in_unit_square(next.x, next.y, 0.5)) return Solve::outside;
   }
-  if (residual > kFoldResidual) return in_unit_square(s, t, 0.5) ? Solve::failed : Solve::outside;
-  if (!in_unit_square(s, t, kEdge)) return Solve::outside;
-  s = std::clamp(s, Real(0), Real(1));
-  t = std::clamp(t, Real(0), Real(1));
-  eye_depth = evaluate(n, s, t).q.z;
+  if (residual > kFoldResidual) return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
+  if (!in_unit_square(at.x, at.y, kEdge)) return Solve::outside;
+  s = std::clamp(at.x, Real(0), Real(1));
+  t = std::clamp(at.y, Real(0), Real(1));
+  eye_depth = depth;
   return Solve::inside;
 }
 
@@ -202,40 +202,61 @@ class Subdivider {
  public:
   Subdivider(const PixelWindow& window, const DepthClip& clip, SubdivisionCounts& counts,
              const FragmentSink& emit)
-      : window_(window), clip_(clip), counts_(counts), emit_(emit) {}
+      : window_(window), clip_(clip), counts_(counts), emit_(emit), stack_(kStackSize) {}
 
+  // An explicit stack, never recursion. Each entry above the bottom is the second half of the
+  // one below it, one level deeper, so at most 2 * kMaxLevel + 1 entries are ever in use; the
+  // pieces are split in place there and never copied.
   void run(const ScreenPatch& patch) {
-    // An explicit stack, never recursion: its depth is bounded by 2 * kMaxLevel + 1 pieces.
-    stack_.clear();
-    stack_.push_back(Piece{patch, 0, 0, 1, 1, 0, 0});
-    while (!stack_.empty()) {
-      Piece piece = stack_.back();
-      stack_.pop_back();
-      visit(piece);
-    }
+    stack_[0] = Piece{patch, 0, 0, 1, 1, 0, 0};
+    top_ = 1;
+    while (top_ > 0)
+      if (!visit(stack_[top_ - 1])) --top_;
   }
 
  private:
-  void visit(Piece& piece) {
-    if (outside_view(piece.net, window_, clip_)) {
-      ++counts_.culled;
-      return;
-    }
-    // Too close to (or behind) the eye to project: split where W changes most.
+  static constexpr std::size_t kStackSize = 2 * kMaxLevel + 2;
+
+  // Returns true when it split the piece: its second half is then on top of the stack.
+  bool visit(Piece& piece) {
+    // Too close to (or behind) the eye to project: cull by planes in homogeneous coordinates,
+    // or split where W changes most.
     if (clip_.perspective && min_w(piece.net) < clip_.near * Real(0.5)) {
-      push_halves(piece, w_variation(piece.net, Axis::u) >= w_variation(piece.net, Axis::v)
-                             ? Axis::u : Axis::v);
-      return;
+      if (outside_view(piece.net, window_, clip_)) {
+        ++counts_.culled;
+        return false;
+      }
+      return split_in_place(piece, w_variation(piece.net, Axis::u) >= w_variation(piece.net, Axis::v)
+                                       ? Axis::u : Axis::v);
     }
     std::array<Vec2, 16> screen;
     const ScreenBounds b = project_bounds(piece.net, screen);
+    if (holds_no_centre(b) || outside_depth(piece.net)) {
+      ++counts_.culled;
+      return false;
+    }
     if (b.x_max - b.x_min < 1 && b.y_max - b.y_min < 1) {
       ++counts_.leaves;
       cover_centres(piece, b, screen);
-      return;
+      return false;
     }
-    push_halves(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v) ? Axis::u
-                                                                                           : Axis::v);
+    return split_in_place(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v)
+                                     ? Axis::u : Axis::v);
+  }
+
+  // No pixel centre of the window lies in the screen box: the piece cannot cover one.
+  bool holds_no_centre(const ScreenBounds& b) const {
+    const Real x_first = std::max<Real>(window_.x_begin, std::ceil(b.x_min - Real(0.5)));
+    const Real x_last = std::min<Real>(window_.x_end - 1, std::floor(b.x_max - Real(0.5)));
+    const Real y_first = std::max<Real>(window_.y_begin, std::ceil(b.y_min - Real(0.5)));
+    const Real y_last = std::min<Real>(window_.y_end - 1, std::floor(b.y_max - Real(0.5)));
+    return x_first > x_last || y_first > y_last;
+  }
+
+  bool outside_depth(const ScreenPatch& n) const {
+    Real lo = n.p[0].z, hi = n.p[0].z;
+    for (const Vec4& q : n.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
+    return hi < clip_.near || lo > clip_.far;
   }
 
   static Real min_w(const ScreenPatch& n) {
@@ -244,19 +265,17 @@ class Subdivider {
     return w;
   }
 
-  void push_halves(Piece& piece, Axis axis) {
+  bool split_in_place(Piece& piece, Axis axis) {
     // When the chosen axis is at the cap, try the other one; when both are, give up (counted).
     if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel)
       axis = axis == Axis::u ? Axis::v : Axis::u;
     if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel) {
       ++counts_.capped;
-      return;
+      return false;
     }
     ++counts_.splits;
-    Piece second;
-    split(piece, second, axis);
-    stack_.push_back(second);
-    stack_.push_back(piece);
+    split(piece, stack_[top_++], axis);
+    return true;
   }
 
   void cover_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen) {
@@ -270,7 +289,8 @@ class Subdivider {
     // one outside: start from the four quarters as well and keep every distinct answer.
     static constexpr std::array<Vec2, 5> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
                                                     Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
-    const std::size_t starts = may_fold(screen) ? kStarts.size() : 1;
+    const bool folds = may_fold(screen);
+    const std::size_t starts = folds ? kStarts.size() : 1;
     for (int y = y_first; y <= y_last; ++y) {
       for (int x = x_first; x <= x_last; ++x) {
         std::array<Vec2, kStarts.size()> found;
@@ -278,7 +298,7 @@ class Subdivider {
         bool failed = false;
         for (std::size_t k = 0; k < starts; ++k) {
           Real s, t, eye_depth;
-          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], s, t, eye_depth);
+          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, s, t, eye_depth);
           failed = failed || r == Solve::failed;
           if (r != Solve::inside) continue;
           const Vec2 st(s, t);
@@ -321,6 +341,7 @@ class Subdivider {
   SubdivisionCounts& counts_;
   const FragmentSink& emit_;
   std::vector<Piece> stack_;
+  std::size_t top_ = 0;
 };
 
 }  // namespace

@@ -23,3 +23,9 @@ target_compile_definitions(fb76_tests PRIVATE
   FB76_BINARY="$<TARGET_FILE:fb76>")
 add_dependencies(fb76_tests fb76)
 gtest_discover_tests(fb76_tests DISCOVERY_TIMEOUT 60)
+
+# Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in a test.
+find_package(benchmark REQUIRED)
+add_executable(fb76_bench benchmarks/render_benchmark.cpp)
+target_link_libraries(fb76_bench PRIVATE fb76_emu fb76_warnings benchmark::benchmark)
+target_compile_definitions(fb76_bench PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

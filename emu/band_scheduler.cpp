@@ -39,7 +39,7 @@ void clear_band(const BandLayout& layout, Memory& memory, RenderStats& stats) {
 }
 
 JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
-                  const StoreObserver* observer) {
+                  const JobHooks& hooks) {
   if (memory.size_words() < layout.memory_words())
     throw std::invalid_argument("the layout " + layout.describe() + " does not fit a memory of " +
                                 std::to_string(memory.size_bytes()) + " bytes");
@@ -49,7 +49,8 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
 
   for (int band = 0; band < layout.band_count(); ++band) {
     clear_band(layout, memory, job.stats);
-    render_band(screen, layout, band, memory, job.stats, observer);
+    render_band(screen, layout, band, memory, job.stats, hooks.store);
+    if (hooks.after_band) hooks.after_band(band, memory);
     spool_band(layout, band, memory, job.film, job.stats);
     ++job.stats.bands;
   }

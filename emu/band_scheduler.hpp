@@ -4,6 +4,8 @@
 // memory for display, two pixels a word.
 #pragma once
 
+#include <functional>
+
 #include "framebuffer/band_layout.hpp"
 #include "framebuffer/depth_mapping.hpp"
 #include "framebuffer/film.hpp"
@@ -20,9 +22,16 @@ struct JobResult {
   RenderStats stats;
 };
 
+// Ways to look at a job while it runs.
+struct JobHooks {
+  const StoreObserver* store = nullptr;  // after every store of a fragment
+  // After a band is rendered, before it is spooled out and cleared.
+  std::function<void(int band, const Memory& memory)> after_band;
+};
+
 // The memory must hold layout.memory_words() words (the Utah layout: exactly 256 KiB).
 JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
-                  const StoreObserver* observer = nullptr);
+                  const JobHooks& hooks = {});
 
 // The planes of one band, cleared through the bus: depth to 65535 (farthest), intensity to 0.
 void clear_band(const BandLayout& layout, Memory& memory, RenderStats& stats);

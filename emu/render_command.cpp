@@ -1,5 +1,6 @@
 #include "emu/render_command.hpp"
 
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,23 +22,34 @@ struct RenderOptions {
   std::string dump;
   std::string layout = "utah";
   std::optional<int> bits;
+  std::optional<int> dump_band;
   bool stats = false;
 };
 
 void run_render(const RenderOptions& o) {
   const BandLayout layout = *layout_named(o.layout);
   const Scene scene = read_scene(o.scene);
+  if (o.dump_band && *o.dump_band >= layout.band_count())
+    throw std::invalid_argument("--dump-band " + std::to_string(*o.dump_band) + ": the layout has bands 0 to " +
+                                std::to_string(layout.band_count() - 1));
   Memory memory(layout.memory_words());
-  const JobResult job = run_job(scene, layout, memory);
+  JobHooks hooks;
+  if (o.dump_band && !o.dump.empty())
+    hooks.after_band = [&o](int band, const Memory& m) {
+      if (band == *o.dump_band) save_memory_image(m, o.dump);
+    };
+  const JobResult job = run_job(scene, layout, memory, hooks);
   export_picture(job.film, job.depth, o.picture, o.bits);
-  if (!o.dump.empty()) save_memory_image(memory, o.dump);
+  if (!o.dump_band && !o.dump.empty()) save_memory_image(memory, o.dump);
   if (o.stats) {
     const MemoryCounters bus = memory.counters();
     std::cout << "layout                    " << layout.describe() << '\n'
               << job.stats << "memory word reads         " << bus.word_reads << '\n'
               << "memory word writes        " << bus.word_writes << '\n'
-              << "depth range (eye space)   " << job.depth.near << " .. " << job.depth.far
-              << " (1 LSB = " << job.depth.lsb() << ")\n";
+              << std::fixed << std::setprecision(4) << "depth range (eye space)   " << job.depth.near
+              << " .. " << job.depth.far << std::scientific << std::setprecision(2)
+              << " (1 code = " << job.depth.lsb() << ")\n"
+              << std::defaultfloat;
   }
   std::cout << "wrote " << o.picture << (o.dump.empty() ? "" : " and " + o.dump) << '\n';
 }
@@ -51,7 +63,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", options->picture,
                   "Picture to write: .png (8-bit), .tif/.tiff (16-bit), .exr (float Y and Z)")
       ->required();
-  cmd->add_option("--dump", options->dump, "Also write the final memory image (exactly its bytes)");
+  cmd->add_option("--dump", options->dump,
+                  "Also write the memory image (exactly its bytes): at the end, the display picture");
+  cmd->add_option("--dump-band", options->dump_band,
+                  "Dump the memory as it stands when band N is rendered (its depth and intensity planes)")
+      ->needs("--dump")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--layout", options->layout, std::string("Band layout: ") + kLayoutNames)
       ->check(CLI::IsMember({"utah", "single-band"}))
       ->capture_default_str();

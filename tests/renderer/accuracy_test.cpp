@@ -36,7 +36,7 @@ class TeapotAccuracy : public ::testing::Test {
     const StoreObserver observer = [](const StoredFragment& f) {
       (*records_)[static_cast<std::size_t>(f.y) * 512 + f.x] = {true, f};
     };
-    job_ = new JobResult(run_job(*scene_, BandLayout::utah(), *memory_, &observer));
+    job_ = new JobResult(run_job(*scene_, BandLayout::utah(), *memory_, {&observer, {}}));
     reference_ = new test::ReferenceTracer(*scene_, 512, 512);
   }
   static void TearDownTestSuite() {

@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FB76_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(FB76_BUILD_TESTS "Build the test suite and benchmarks" ON)
+option(FB76_VIEWER "Build the live viewer window (GLFW, OpenGL, Dear ImGui)" ON)
 
 # Warnings live on one interface target that every fb76 target links.
 add_library(fb76_warnings INTERFACE)

@@ -5,12 +5,14 @@
 #   ./fb76.sh figures [DIR]    render every paper figure that exists so far into DIR
 #                              (default: out/figures) and say where they are
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
-#                              debug or asan (AddressSanitizer + UndefinedBehaviorSanitizer)
+#                              debug, asan (AddressSanitizer + UndefinedBehaviorSanitizer) or
+#                              tsan (ThreadSanitizer); the viewer's tests run under xvfb-run
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 packages=(cmake g++ make pkg-config libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
-          libgtest-dev libbenchmark-dev)
+          libgtest-dev libbenchmark-dev
+          libglfw3-dev libgl-dev libimgui-dev libgl1-mesa-dri xvfb xauth)
 
 install_missing() {
   local missing=() p
@@ -46,7 +48,7 @@ figures() {
 
 run_tests() {
   local preset=${1:-release}
-  case "$preset" in release|debug|asan) ;; *) echo "fb76: unknown preset '$preset': expected release, debug or asan" >&2; exit 2 ;; esac
+  case "$preset" in release|debug|asan|tsan) ;; *) echo "fb76: unknown preset '$preset': expected release, debug, asan or tsan" >&2; exit 2 ;; esac
   build "$preset"
   ctest --preset "$preset" -j2
 }
@@ -54,5 +56,5 @@ run_tests() {
 case "${1:-}" in
   figures) install_missing; shift; figures "$@" ;;
   test) install_missing; shift; run_tests "$@" ;;
-  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan]" >&2; exit 2 ;;
+  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan]" >&2; exit 2 ;;
 esac

@@ -48,8 +48,9 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
   JobResult job{Film(layout.width(), layout.height()), screen.depth, {}};
 
   for (int band = 0; band < layout.band_count(); ++band) {
+    if (hooks.before_band) hooks.before_band(band);
     clear_band(layout, memory, job.stats);
-    render_band(screen, layout, band, memory, job.stats, hooks.store);
+    render_band(screen, layout, band, memory, job.stats, hooks.render);
     if (hooks.after_band) hooks.after_band(band, memory);
     spool_band(layout, band, memory, job.film, job.stats);
     ++job.stats.bands;

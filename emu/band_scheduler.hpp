@@ -24,8 +24,9 @@ struct JobResult {
 
 // Ways to look at a job while it runs.
 struct JobHooks {
-  const StoreObserver* store = nullptr;  // after every store of a fragment
-  // After a band is rendered, before it is spooled out and cleared.
+  RenderHooks render;
+  std::function<void(int band)> before_band;  // before its planes are cleared
+  // After a band is rendered, before it is spooled out.
   std::function<void(int band, const Memory& memory)> after_band;
 };
 

@@ -14,6 +14,12 @@ inline std::optional<BandLayout> layout_named(const std::string& name) {
   return std::nullopt;
 }
 
+inline std::string layout_name(const BandLayout& layout) {
+  if (layout == BandLayout::utah()) return "utah";
+  if (layout == BandLayout::single_band()) return "single-band";
+  return layout.describe();
+}
+
 inline constexpr const char* kLayoutNames = "utah, single-band";
 
 }  // namespace fb76

@@ -4,7 +4,11 @@
 #include <exception>
 #include <iostream>
 
+#include "emu/command_exit.hpp"
 #include "emu/render_command.hpp"
+#ifdef FB76_HAVE_VIEWER
+#include "emu/view_command.hpp"
+#endif
 #include "framebuffer/memory.hpp"
 #include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
@@ -13,10 +17,16 @@ int main(int argc, char** argv) {
   CLI::App app("fb76: the 1976 Blinn & Newell frame-buffer pipeline, emulated", "fb76");
   app.require_subcommand(1);
   fb76::add_render_command(app);
+#ifdef FB76_HAVE_VIEWER
+  fb76::add_view_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const fb76::CommandExit& e) {
+    if (*e.what()) std::cerr << e.what() << '\n';
+    return e.status();
   } catch (const fb76::InputError& e) {
     std::cerr << "fb76: " << e.what() << '\n';
     return 1;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "emu/band_scheduler.hpp"
+#include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
 #include "framebuffer/memory_image.hpp"
 #include "framebuffer/picture_export.hpp"
@@ -40,7 +41,12 @@ void run_render(const RenderOptions& o) {
     };
   const JobResult job = run_job(scene, layout, memory, hooks);
   export_picture(job.film, job.depth, o.picture, o.bits);
-  if (!o.dump_band && !o.dump.empty()) save_memory_image(memory, o.dump);
+  if (!o.dump.empty()) {
+    if (!o.dump_band) save_memory_image(memory, o.dump);
+    save_dump_description({o.layout, o.dump_band ? MemoryContents::planes : MemoryContents::display,
+                           o.dump_band.value_or(0), job.depth},
+                          o.dump);
+  }
   if (o.stats) {
     const MemoryCounters bus = memory.counters();
     std::cout << "layout                    " << layout.describe() << '\n'

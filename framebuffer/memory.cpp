@@ -9,6 +9,7 @@ constexpr auto relaxed = std::memory_order_relaxed;
 }
 
 std::string octal(ByteAddress address) {
+  if (address == 0) return "0";
   std::ostringstream os;
   os << '0' << std::oct << address;
   return os.str();
@@ -46,6 +47,7 @@ std::uint16_t Memory::read_word(ByteAddress address) {
 
 void Memory::write_word(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) {
   const WordIndex i = checked_index(address);
+  if (monitor_) monitor_->before_write(address, value);
   count(writes_);
   const std::uint16_t old = words_[i].load(relaxed);
   words_[i].store(static_cast<std::uint16_t>((old & ~lane_mask) | (value & lane_mask)), relaxed);

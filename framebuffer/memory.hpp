@@ -9,15 +9,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "framebuffer/bus_monitor.hpp"
+
 namespace fb76 {
 
-using ByteAddress = std::uint32_t;
 using WordIndex = std::uint32_t;
 
 // 0777776 octal is the last word of the 18-bit space; 01000000 octal is 256 KiB.
 inline constexpr ByteAddress kUtahMemoryBytes = 01000000;
 inline constexpr std::size_t kUtahMemoryWords = kUtahMemoryBytes / 2;
 
+// DEC's notation: a leading 0, then the octal digits (0 itself is "0").
 std::string octal(ByteAddress address);
 
 // A fault the emulated machine sees (not a host failure).
@@ -72,6 +74,9 @@ class Memory {
   MemoryCounters counters() const;
   void reset_counters();
 
+  // Watches the writes from now on (nullptr: none). Set it before the writing thread starts.
+  void set_monitor(BusMonitor* monitor) { monitor_ = monitor; }
+
  private:
   WordIndex checked_index(ByteAddress address) const;
   void count(std::atomic<std::uint64_t>& counter);
@@ -80,6 +85,7 @@ class Memory {
   std::unique_ptr<std::atomic<std::uint16_t>[]> words_;
   std::atomic<std::uint64_t> reads_{0};
   std::atomic<std::uint64_t> writes_{0};
+  BusMonitor* monitor_ = nullptr;
 };
 
 }  // namespace fb76

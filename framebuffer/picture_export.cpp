@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,17 @@ void export_picture(const Film& film, const DepthMapping& depth, const std::file
       write_with_oiio(path, out.temporary(), spec, OIIO::TypeDesc::UINT16, film.intensity.data());
     }
   }
+  out.commit();
+}
+
+void export_rgb8(const std::filesystem::path& path, int width, int height,
+                 const std::vector<std::uint8_t>& rgb) {
+  if (container_of(path) != Container::png) throw FileError(path.string() + ": screenshots are written as .png");
+  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
+    throw std::invalid_argument("export_rgb8: the pixels do not match the size");
+  OutputFile out(path);
+  const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  write_with_oiio(path, out.temporary(), spec, OIIO::TypeDesc::UINT8, rgb.data());
   out.commit();
 }
 

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "framebuffer/depth_mapping.hpp"
 #include "framebuffer/film.hpp"
@@ -16,5 +17,9 @@ namespace fb76 {
 // bits: 8 or 16 for PNG and TIFF; nullopt picks the format's default. Throws FileError.
 void export_picture(const Film& film, const DepthMapping& depth, const std::filesystem::path& path,
                     std::optional<int> bits = std::nullopt);
+
+// An 8-bit RGB picture (a screenshot), rows top to bottom, written as PNG. Throws FileError.
+void export_rgb8(const std::filesystem::path& path, int width, int height,
+                 const std::vector<std::uint8_t>& rgb);
 
 }  // namespace fb76

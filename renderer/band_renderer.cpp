@@ -11,9 +11,9 @@ namespace {
 class FragmentStore {
  public:
   FragmentStore(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                RenderStats& stats, const StoreObserver* observer)
+                RenderStats& stats, const RenderHooks& hooks)
       : scene_(scene), layout_(layout), first_line_(layout.band_first_line(band)),
-        memory_(memory), stats_(stats), observer_(observer) {}
+        memory_(memory), stats_(stats), hooks_(hooks) {}
 
   void store(std::size_t index, const Fragment& f) {
     const ScreenPatchEntry& patch = scene_.patches[index];
@@ -31,7 +31,7 @@ class FragmentStore {
     memory_.write_word(layout_.depth_address(f.x, line), depth.bits());
     memory_.write_word(layout_.intensity_address(f.x, line), intensity.bits());
     stats_.renderer_words.word_writes += 2;
-    if (observer_) (*observer_)(StoredFragment{f.x, f.y, index, f.u, f.v, n, f.eye_depth, depth, intensity});
+    if (hooks_.after_store) hooks_.after_store(StoredFragment{f.x, f.y, index, f.u, f.v, n, f.eye_depth, depth, intensity});
   }
 
  private:
@@ -46,17 +46,17 @@ class FragmentStore {
   int first_line_;
   Memory& memory_;
   RenderStats& stats_;
-  const StoreObserver* observer_;
+  const RenderHooks& hooks_;
 };
 
 }  // namespace
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                 RenderStats& stats, const StoreObserver* observer) {
+                 RenderStats& stats, const RenderHooks& hooks) {
   const int y0 = layout.band_first_line(band), y1 = y0 + layout.band_lines();
   const PixelWindow window{0, layout.width(), y0, y1};
   const DepthClip clip = scene.clip();
-  FragmentStore store(scene, layout, band, memory, stats, observer);
+  FragmentStore store(scene, layout, band, memory, stats, hooks);
 
   for (std::size_t index = 0; index < scene.patches.size(); ++index) {
     const ScreenPatchEntry& patch = scene.patches[index];
@@ -66,6 +66,7 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, M
       continue;
     }
     ++stats.patches;
+    if (hooks.before_patch) hooks.before_patch(index);
     subdivide(patch.screen, window, clip, stats.subdivision,
               [&](const Fragment& f) { store.store(index, f); });
   }

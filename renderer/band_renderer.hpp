@@ -22,10 +22,15 @@ struct StoredFragment {
   DepthWord depth;
   IntensityWord intensity;
 };
-using StoreObserver = std::function<void(const StoredFragment&)>;
+
+// Ways to look over the renderer's shoulder (each may be empty).
+struct RenderHooks {
+  std::function<void(const StoredFragment&)> after_store;  // after every store of a fragment
+  std::function<void(std::size_t patch)> before_patch;     // before each patch is subdivided
+};
 
 // Assumes the band's planes hold what the caller wants tested against (normally cleared).
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
-                 RenderStats& stats, const StoreObserver* observer = nullptr);
+                 RenderStats& stats, const RenderHooks& hooks = {});
 
 }  // namespace fb76

@@ -4,6 +4,11 @@ include(GoogleTest)
 add_executable(fb76_tests
   emu/band_scheduler_test.cpp
   emu/cli_test.cpp
+  emu/dump_description_test.cpp
+  emu/pixel_inspector_test.cpp
+  emu/run_control_test.cpp
+  emu/view_mapping_test.cpp
+  emu/viewport_test.cpp
   framebuffer/band_layout_test.cpp
   framebuffer/memory_image_test.cpp
   framebuffer/memory_test.cpp
@@ -29,3 +34,24 @@ find_package(benchmark REQUIRED)
 add_executable(fb76_bench benchmarks/render_benchmark.cpp)
 target_link_libraries(fb76_bench PRIVATE fb76_emu fb76_warnings benchmark::benchmark)
 target_compile_definitions(fb76_bench PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The viewer's tests in a real window: each runs under its own xvfb-run (Xvfb + Mesa llvmpipe),
+# one at a time. In CI they must run: a missing xvfb-run fails the configuration there.
+if(FB76_VIEWER)
+  add_executable(fb76_viewer_tests emu/viewer_window_test.cpp support/reference_tracer.cpp)
+  target_include_directories(fb76_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fb76_viewer_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main PkgConfig::OIIO)
+  target_compile_definitions(fb76_viewer_tests PRIVATE
+    FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FB76_BINARY="$<TARGET_FILE:fb76>")
+  add_dependencies(fb76_viewer_tests fb76)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    set_property(TARGET fb76_viewer_tests PROPERTY CROSSCOMPILING_EMULATOR
+                 ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  elseif("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "xvfb-run is missing: in CI the viewer tests must run (install xvfb and xauth)")
+  endif()
+  gtest_discover_tests(fb76_viewer_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+endif()

@@ -1,34 +1,21 @@
 // The fb76 program as a user runs it: exit status, messages, and the files it leaves.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
+#include "support/program.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fb76 {
 namespace {
 
-struct ProgramRun {
-  int status;
-  std::string output;  // standard output and error together
-};
+using test::ProgramRun;
 
-ProgramRun run(const std::string& args) {
-  const std::string command = std::string(FB76_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+ProgramRun run(const std::string& args) { return test::run_fb76(args); }
 
 std::string teapot_scene() { return test::fixture("scenes/teapot.toml").string(); }
 
@@ -103,6 +90,24 @@ TEST(Cli, UnknownLayoutListsTheValidOnes) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("utah"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("single-band"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ViewWithoutADisplaySaysSoAndExitsWithTwo) {
+  const ProgramRun r = test::run_fb76("view " + teapot_scene(), "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "fb76: no display: set DISPLAY, or use fb76 render\n");
+}
+
+TEST(Cli, RenderDumpIsDescribedBesideIt) {
+  test::TempDir dir;
+  const ProgramRun r = run("render " + teapot_scene() + " -o " + (dir / "t.png").string() + " --dump " +
+                           (dir / "b2.fb").string() + " --dump-band 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream description(dir / "b2.fb.toml");
+  std::string text((std::istreambuf_iterator<char>(description)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("layout = \"utah\""), std::string::npos) << text;
+  EXPECT_NE(text.find("contents = \"planes\""), std::string::npos) << text;
+  EXPECT_NE(text.find("band = 2"), std::string::npos) << text;
 }
 
 }  // namespace

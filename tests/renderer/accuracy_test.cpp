@@ -33,10 +33,11 @@ class TeapotAccuracy : public ::testing::Test {
     scene_ = new Scene(read_scene(test::fixture("scenes/teapot.toml")));
     records_ = new std::vector<PixelRecord>(512 * 512);
     memory_ = new Memory();
-    const StoreObserver observer = [](const StoredFragment& f) {
+    JobHooks hooks;
+    hooks.render.after_store = [](const StoredFragment& f) {
       (*records_)[static_cast<std::size_t>(f.y) * 512 + f.x] = {true, f};
     };
-    job_ = new JobResult(run_job(*scene_, BandLayout::utah(), *memory_, {&observer, {}}));
+    job_ = new JobResult(run_job(*scene_, BandLayout::utah(), *memory_, hooks));
     reference_ = new test::ReferenceTracer(*scene_, 512, 512);
   }
   static void TearDownTestSuite() {

@@ -1,0 +1,66 @@
+#include "emu/dump_description.hpp"
+
+#include <fstream>
+#include <iomanip>
+
+#include <toml++/toml.h>
+
+#include "emu/layout_names.hpp"
+#include "framebuffer/output_file.hpp"
+#include "renderer/input_error.hpp"
+
+namespace fb76 {
+
+std::filesystem::path description_path(const std::filesystem::path& dump) {
+  return dump.string() + ".toml";
+}
+
+void save_dump_description(const DumpDescription& d, const std::filesystem::path& dump) {
+  const auto path = description_path(dump);
+  OutputFile out(path);
+  {
+    std::ofstream file(out.temporary());
+    file << "# What " << dump.filename().string() << " holds (written by fb76 render --dump)\n"
+         << "layout = \"" << d.layout << "\"\n"
+         << "contents = \"" << (d.contents == MemoryContents::planes ? "planes" : "display") << "\"\n"
+         << "band = " << d.band << "\n";
+    if (d.depth)
+      file << std::setprecision(17) << "near = " << d.depth->near << "\nfar = " << d.depth->far << "\n";
+    if (!file) throw FileError(path.string() + ": cannot write");
+  }
+  out.commit();
+}
+
+std::optional<DumpDescription> load_dump_description(const std::filesystem::path& dump) {
+  const auto path = description_path(dump);
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  toml::table t;
+  try {
+    t = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
+  const auto line_of = [&t](const char* key) { return static_cast<int>(t[key].node()->source().begin.line); };
+  DumpDescription d;
+  if (t.contains("layout")) {
+    d.layout = t["layout"].value_or(std::string());
+    if (!layout_named(d.layout))
+      throw InputError(path, line_of("layout"), std::string("unknown layout: expected one of ") + kLayoutNames);
+  }
+  if (t.contains("contents")) {
+    const std::string c = t["contents"].value_or(std::string());
+    if (c != "planes" && c != "display")
+      throw InputError(path, line_of("contents"), "contents must be \"planes\" or \"display\"");
+    d.contents = c == "planes" ? MemoryContents::planes : MemoryContents::display;
+  }
+  if (t.contains("band")) {
+    const auto band = t["band"].value<int>();
+    if (!band || *band < 0) throw InputError(path, line_of("band"), "band must be a whole number from 0");
+    d.band = *band;
+  }
+  const auto near = t["near"].value<double>(), far = t["far"].value<double>();
+  if (near && far && *far > *near) d.depth = DepthMapping{*near, *far};
+  return d;
+}
+
+}  // namespace fb76

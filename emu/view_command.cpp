@@ -1,0 +1,171 @@
+#include "emu/view_command.hpp"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "emu/band_scheduler.hpp"
+#include "emu/command_exit.hpp"
+#include "emu/dump_description.hpp"
+#include "emu/layout_names.hpp"
+#include "emu/run_control.hpp"
+#include "emu/viewer_window.hpp"
+#include "framebuffer/memory_image.hpp"
+#include "renderer/scene_reader.hpp"
+#include "renderer/screen_scene.hpp"
+
+namespace fb76 {
+
+namespace {
+
+struct ViewCommandOptions {
+  std::string input;
+  std::optional<std::string> layout;
+  std::optional<int> band;
+  std::optional<std::string> contents;
+  std::string view;
+  std::string window = "800x560";
+  std::optional<std::string> cursor;
+  bool paused = false;
+  std::optional<std::uint64_t> pause_at_write;
+  double speed = 0;
+  ViewerOptions viewer;
+};
+
+View view_named(const std::string& name) {
+  if (name == "display") return View::display;
+  if (name == "intensity") return View::intensity;
+  if (name == "depth") return View::depth;
+  return View::raw;
+}
+
+std::pair<double, double> parse_pair(const std::string& text, char sep, const char* what) {
+  const auto at = text.find(sep);
+  try {
+    if (at == std::string::npos) throw std::invalid_argument(what);
+    return {std::stod(text.substr(0, at)), std::stod(text.substr(at + 1))};
+  } catch (const std::exception&) {
+    throw CommandExit(2, std::string("fb76: ") + what + ": expected two numbers separated by '" + sep + "', not '" + text + "'");
+  }
+}
+
+// A render on a worker thread, shown live.
+int view_scene(ViewCommandOptions& o) {
+  const BandLayout layout = *layout_named(o.layout.value_or("utah"));
+  const Scene scene = read_scene(o.input);
+  Memory memory(layout.memory_words());
+  RunControl control;
+  memory.set_monitor(&control);
+  if (o.paused) control.pause();
+  if (o.pause_at_write) control.pause_at_write(*o.pause_at_write);
+  if (o.speed > 0) control.set_writes_per_second(o.speed);
+
+  MemoryInfo info;
+  info.layout = layout;
+  info.live = true;
+  info.depth = tight_depth_range(scene, ScreenProjection(scene.camera, layout.width(), layout.height()));
+
+  std::thread worker([&] {
+    JobHooks hooks;
+    hooks.before_band = [&control](int band) { control.before_band(band); };
+    hooks.render.before_patch = [&control](std::size_t patch) { control.before_patch(patch); };
+    try {
+      run_job(scene, layout, memory, hooks);
+      control.finish(RunState::finished);
+    } catch (const RenderStopped&) {
+      control.finish(RunState::stopped);
+    } catch (const std::exception& e) {
+      control.finish(RunState::failed, e.what());
+    }
+  });
+  const int status = run_viewer(memory, info, &control, o.viewer);
+  control.stop();  // closing the window mid-render ends the job at its next write
+  worker.join();
+  const RunControl::Snapshot end = control.snapshot();
+  if (end.state == RunState::failed) {
+    std::cerr << "fb76: the render failed: " << end.error << '\n';
+    return 1;
+  }
+  return status;
+}
+
+// A saved memory image, described by the file beside it or by the command line.
+int view_dump(ViewCommandOptions& o) {
+  DumpDescription d = load_dump_description(o.input).value_or(DumpDescription{});
+  if (o.layout) d.layout = *o.layout;
+  if (o.contents) d.contents = *o.contents == "planes" ? MemoryContents::planes : MemoryContents::display;
+  if (o.band) d.band = *o.band;
+  const BandLayout layout = *layout_named(d.layout);
+  Memory memory(layout.memory_words());
+  load_memory_image(memory, o.input);
+  MemoryInfo info;
+  info.layout = layout;
+  info.contents = d.contents;
+  info.band = d.band;
+  info.depth = d.depth;
+  if (!o.viewer.view_chosen) o.viewer.view = d.contents == MemoryContents::display ? View::display : View::intensity;
+  return run_viewer(memory, info, nullptr, o.viewer);
+}
+
+void run_view(ViewCommandOptions& o) {
+  if (!display_available()) throw CommandExit(2, "fb76: no display: set DISPLAY, or use fb76 render");
+  ViewerOptions& v = o.viewer;
+  if (!o.view.empty()) v.view = view_named(o.view), v.view_chosen = true;
+  const auto [w, h] = parse_pair(o.window, 'x', "--window");
+  v.window_width = static_cast<int>(w), v.window_height = static_cast<int>(h);
+  if (v.window_width < 64 || v.window_height < 64) throw CommandExit(2, "fb76: --window must be at least 64x64");
+  if (o.cursor) v.cursor = parse_pair(*o.cursor, ',', "--cursor");
+  if (!v.screenshot.empty() && v.when == ScreenshotWhen::never) v.when = ScreenshotWhen::when_done;
+  v.title = "fb76: " + o.input;
+  const bool scene = std::filesystem::path(o.input).extension() == ".toml";
+  const int status = scene ? view_scene(o) : view_dump(o);
+  if (status != 0) throw CommandExit(status, "");
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+  auto o = std::make_shared<ViewCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("view", "Show the frame buffer live while a scene renders, or a saved memory image");
+  cmd->add_option("input", o->input, "A scene (.toml) to render live, or a memory image from fb76 render --dump")
+      ->required()->check(CLI::ExistingFile);
+  cmd->add_option("--layout", o->layout, std::string("Band layout: ") + kLayoutNames + " (a memory image: as recorded beside it)")
+      ->check(CLI::IsMember({"utah", "single-band"}));
+  cmd->add_option("--band", o->band, "A memory image of a band's planes: which band")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--contents", o->contents, "A memory image: 'planes' of a band or the 'display' picture")
+      ->check(CLI::IsMember({"planes", "display"}));
+  cmd->add_option("--view", o->view, "First view: display, intensity, depth or raw")
+      ->check(CLI::IsMember({"display", "intensity", "depth", "raw"}));
+  cmd->add_option("--zoom", o->viewer.zoom, "Whole zoom factor (default: the largest that fits)")->check(CLI::Range(1, 32));
+  cmd->add_option("--window", o->window, "Window size in screen coordinates, WxH")->capture_default_str();
+  cmd->add_flag("!--no-panel", o->viewer.panel, "Hide the panel (Tab shows it)");
+  cmd->add_flag("!--no-markers", o->viewer.markers, "Hide the band and last-write markers (M shows them)");
+  cmd->add_flag("--show-help", o->viewer.help, "Open with the list of keys shown (H hides it)");
+  cmd->add_flag("--false-colour", o->viewer.settings.false_colour, "Depth plane in false colour");
+  cmd->add_flag("--paused", o->paused, "Start the render paused (Space resumes)");
+  cmd->add_option("--pause-at-write", o->pause_at_write, "Pause the render before word write N + 1");
+  cmd->add_option("--speed", o->speed, "Word writes per second (default: as fast as the host can)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--screenshot", o->viewer.screenshot, "Take a screenshot of the window (PNG), then close");
+  auto* after = cmd->add_option("--after-frames", o->viewer.after_frames, "... after N frames")->check(CLI::PositiveNumber);
+  auto* done = cmd->add_flag_callback("--when-done", [o] { o->viewer.when = ScreenshotWhen::when_done; },
+                                      "... when the render has finished (the default)");
+  auto* paused = cmd->add_flag_callback("--when-paused", [o] { o->viewer.when = ScreenshotWhen::when_paused; },
+                                        "... as soon as the render is paused");
+  after->excludes(done)->excludes(paused)->needs("--screenshot");
+  done->excludes(paused)->needs("--screenshot");
+  paused->needs("--screenshot");
+  cmd->add_option("--dump", o->viewer.dump, "With --screenshot: also save the memory image at that moment")
+      ->needs("--screenshot");
+  cmd->add_option("--cursor", o->cursor, "Put the cursor at X,Y (screen coordinates of the window)");
+  cmd->add_flag("--print-inspection", o->viewer.print_inspection,
+                "With --screenshot: print the inspector's reading at that moment")
+      ->needs("--screenshot");
+  cmd->callback([o, after] {
+    if (after->count() > 0) o->viewer.when = ScreenshotWhen::after_frames;
+    run_view(*o);
+  });
+}
+
+}  // namespace fb76

@@ -1,0 +1,34 @@
+// Every key of the viewer, in one table: the help overlay shows it, docs/viewer.md lists it.
+#pragma once
+
+namespace fb76 {
+
+struct KeyHelp {
+  const char* keys;
+  const char* action;
+};
+
+inline constexpr KeyHelp kViewerKeys[] = {
+    {"1 2 3 4", "view: display picture, intensity plane, depth plane, raw words"},
+    {"F", "depth plane: false colour on/off"},
+    {"A", "depth plane: black and white points from the codes in use"},
+    {"R", "depth plane: reset black and white points (65535 black, 0 white)"},
+    {"+ / -, scroll", "zoom in / out (whole steps, nearest neighbour)"},
+    {"0", "zoom to fit and recentre"},
+    {"drag", "pan"},
+    {"click", "pin the inspector to a pixel"},
+    {"arrows", "move the pinned pixel by one"},
+    {"Esc", "unpin (when pinned), else close"},
+    {"Space", "pause / resume the render"},
+    {"N", "single step: run to the start of the next patch"},
+    {"S", "single step: run the number of word writes set in the panel"},
+    {"[ / ]", "pace: halve / double the word writes per second"},
+    {"U", "pace: unlimited (as fast as the host can)"},
+    {"M", "markers (band being rendered, last writes) on/off"},
+    {"P", "screenshot of the window to fb76-screenshot-N.png"},
+    {"Tab", "panel on/off"},
+    {"H, F1", "this help on/off"},
+    {"Q", "close (stops a render cleanly)"},
+};
+
+}  // namespace fb76

@@ -1,0 +1,20 @@
+// Something that watches the memory bus of the renderer's thread: the viewer's run control uses
+// it to pause, step and pace the render, and to see where the last writes landed.
+#pragma once
+
+#include <cstdint>
+
+namespace fb76 {
+
+using ByteAddress = std::uint32_t;
+
+class BusMonitor {
+ public:
+  virtual ~BusMonitor() = default;
+  // Called on the writing thread before each word write is carried out, with its checked
+  // address. It may block (a paused machine) or throw (a stopped one): the write then does not
+  // happen, so nothing is ever half-written.
+  virtual void before_write(ByteAddress address, std::uint16_t value) = 0;
+};
+
+}  // namespace fb76

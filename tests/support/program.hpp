@@ -1,0 +1,29 @@
+// Runs the fb76 program as a user would, for the tests of its command line and its window.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace fb76::test {
+
+struct ProgramRun {
+  int status;          // the exit status, or -1 when it did not exit normally
+  std::string output;  // standard output and error together
+};
+
+// `args` go to a shell after the program's path; `env` (e.g. "env -u DISPLAY") goes before it.
+inline ProgramRun run_fb76(const std::string& args, const std::string& env = "") {
+  const std::string command = env + (env.empty() ? "" : " ") + FB76_BINARY + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+}  // namespace fb76::test

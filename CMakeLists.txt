@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 # Debian 12's OpenImageIO CMake config names /usr/include/opencv4 on its target, which breaks
 # the generate step without libopencv-dev; its pkg-config file does not (design.md section 6).
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(glm REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "emu/command_exit.hpp"
+#include "emu/generate_command.hpp"
 #include "emu/render_command.hpp"
 #ifdef FB76_HAVE_VIEWER
 #include "emu/view_command.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app("fb76: the 1976 Blinn & Newell frame-buffer pipeline, emulated", "fb76");
   app.require_subcommand(1);
   fb76::add_render_command(app);
+  fb76::add_generate_command(app);
 #ifdef FB76_HAVE_VIEWER
   fb76::add_view_command(app);
 #endif

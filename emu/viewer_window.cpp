@@ -438,7 +438,7 @@ bool ViewerWindow::save_screenshot(const std::filesystem::path& path) {
   for (int y = 0; y < m.fb_height; ++y)
     std::copy_n(rows.data() + (m.fb_height - 1 - y) * stride, stride, top_down.data() + y * stride);
   try {
-    export_rgb8(path, m.fb_width, m.fb_height, top_down);
+    export_png8(path, m.fb_width, m.fb_height, 3, top_down);
     std::cout << "fb76: screenshot " << path.string() << '\n';
     return true;
   } catch (const std::exception& e) {

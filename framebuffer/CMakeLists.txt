@@ -1,4 +1,5 @@
-# framebuffer: the 256 KiB memory of 16-bit words, word formats, band layout, dumps, export.
+# framebuffer: the 256 KiB memory of 16-bit words, word formats, band layout, dumps, and the
+# reading and writing of picture files (OpenImageIO).
 add_library(fb76_framebuffer
   band_layout.cpp
   display_picture.cpp
@@ -6,6 +7,7 @@ add_library(fb76_framebuffer
   memory.cpp
   memory_image.cpp
   output_file.cpp
-  picture_export.cpp)
+  picture_export.cpp
+  picture_import.cpp)
 target_include_directories(fb76_framebuffer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_framebuffer PRIVATE fb76_warnings PkgConfig::OIIO)

@@ -70,14 +70,14 @@ void export_picture(const Film& film, const DepthMapping& depth, const std::file
   out.commit();
 }
 
-void export_rgb8(const std::filesystem::path& path, int width, int height,
-                 const std::vector<std::uint8_t>& rgb) {
-  if (container_of(path) != Container::png) throw FileError(path.string() + ": screenshots are written as .png");
-  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
-    throw std::invalid_argument("export_rgb8: the pixels do not match the size");
+void export_png8(const std::filesystem::path& path, int width, int height, int channels,
+                 const std::vector<std::uint8_t>& pixels) {
+  if (container_of(path) != Container::png) throw FileError(path.string() + ": expected a .png file name");
+  if (pixels.size() != static_cast<std::size_t>(width) * height * channels)
+    throw std::invalid_argument("export_png8: the pixels do not match the size");
   OutputFile out(path);
-  const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  write_with_oiio(path, out.temporary(), spec, OIIO::TypeDesc::UINT8, rgb.data());
+  const OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+  write_with_oiio(path, out.temporary(), spec, OIIO::TypeDesc::UINT8, pixels.data());
   out.commit();
 }
 

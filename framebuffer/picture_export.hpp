@@ -18,8 +18,9 @@ namespace fb76 {
 void export_picture(const Film& film, const DepthMapping& depth, const std::filesystem::path& path,
                     std::optional<int> bits = std::nullopt);
 
-// An 8-bit RGB picture (a screenshot), rows top to bottom, written as PNG. Throws FileError.
-void export_rgb8(const std::filesystem::path& path, int width, int height,
-                 const std::vector<std::uint8_t>& rgb);
+// An 8-bit picture of 1 (grey) or 3 (RGB) channels, rows top to bottom, written as PNG: a
+// screenshot, a texture pattern. Throws FileError.
+void export_png8(const std::filesystem::path& path, int width, int height, int channels,
+                 const std::vector<std::uint8_t>& pixels);
 
 }  // namespace fb76

@@ -1,6 +1,7 @@
 #include "renderer/band_renderer.hpp"
 
 #include "renderer/shading.hpp"
+#include "renderer/texture_footprint.hpp"
 
 namespace fb76 {
 
@@ -27,7 +28,7 @@ class FragmentStore {
       return;
     }
     const Vec3 n = normal_towards_viewer(patch, f);
-    const IntensityWord intensity = IntensityWord::from_real(lambert(scene_.scene.light, patch.object->shade, n));
+    const IntensityWord intensity = IntensityWord::from_real(lambert(scene_.scene.light, shade(patch, f), n));
     memory_.write_word(layout_.depth_address(f.x, line), depth.bits());
     memory_.write_word(layout_.intensity_address(f.x, line), intensity.bits());
     stats_.renderer_words.word_writes += 2;
@@ -35,6 +36,14 @@ class FragmentStore {
   }
 
  private:
+  // The surface shade s, scaled by the filtered texture pattern where there is one.
+  Real shade(const ScreenPatchEntry& patch, const Fragment& f) const {
+    const SurfaceTexture* texture = patch.object->texture.get();
+    if (!texture) return patch.object->shade;
+    const Footprint footprint = footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv);
+    return patch.object->shade * texture->sample(footprint, stats_.texture);
+  }
+
   Vec3 normal_towards_viewer(const ScreenPatchEntry& patch, const Fragment& f) const {
     const Vec3 position = patch.world->evaluate(f.u, f.v).position;
     const Vec3 n = patch.world->normal(f.u, f.v);

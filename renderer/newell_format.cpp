@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <string_view>
 
+#include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 
 namespace fb76 {
@@ -135,6 +138,24 @@ std::vector<BezierPatch> read_newell_patches(const std::filesystem::path& path) 
     }
   }
   return patches;
+}
+
+void write_newell_patches(const std::filesystem::path& path, const std::vector<BezierPatch>& patches,
+                          const std::string& comment) {
+  OutputFile out(path);
+  {
+    std::ofstream file(out.temporary());
+    std::istringstream lines(comment);
+    for (std::string line; std::getline(lines, line);) file << "# " << line << '\n';
+    file << patches.size() << '\n';
+    for (std::size_t p = 0; p < patches.size(); ++p)
+      for (int k = 0; k < 16; ++k) file << 16 * p + k + 1 << (k < 15 ? ' ' : '\n');
+    file << 16 * patches.size() << '\n' << std::setprecision(17);
+    for (const BezierPatch& patch : patches)
+      for (const Vec3& v : patch.p) file << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    if (!file) throw FileError(path.string() + ": cannot write");
+  }
+  out.commit();
 }
 
 }  // namespace fb76

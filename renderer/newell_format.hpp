@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
@@ -14,5 +15,10 @@ namespace fb76 {
 
 // Throws InputError naming the file and line for any malformed content.
 std::vector<BezierPatch> read_newell_patches(const std::filesystem::path& path);
+
+// Writes patches in the same format (every control point its own vertex), with a comment
+// header; throws FileError.
+void write_newell_patches(const std::filesystem::path& path, const std::vector<BezierPatch>& patches,
+                          const std::string& comment);
 
 }  // namespace fb76

@@ -19,6 +19,14 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
   line("clipped fragments", s.subdivision.clipped);
   line("fragments", s.fragments);
   line("depth-test failures", s.depth_test_failures);
+  if (s.texture.lookups > 0) {
+    line("texture lookups", s.texture.lookups);
+    line("texels per lookup (mean)", static_cast<double>(s.texture.taps) / static_cast<double>(s.texture.lookups));
+    line("texels per lookup (max)", s.texture.max_taps);
+    line("footprints strided", s.texture.strided);
+    line("footprints magnified", s.texture.magnified);
+    line("footprints degenerate", s.texture.degenerate);
+  }
   line("renderer word reads", s.renderer_words.word_reads);
   line("renderer word writes", s.renderer_words.word_writes);
   line("machine word reads", s.machine_words.word_reads);

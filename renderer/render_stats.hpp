@@ -7,6 +7,7 @@
 
 #include "framebuffer/memory.hpp"
 #include "renderer/subdivision.hpp"
+#include "renderer/texture_filter.hpp"
 
 namespace fb76 {
 
@@ -17,6 +18,7 @@ struct RenderStats {
   SubdivisionCounts subdivision;
   std::uint64_t fragments = 0;           // covered pixel centres inside the depth range
   std::uint64_t depth_test_failures = 0; // fragments behind what the depth plane held
+  FilterStats texture;                   // texture lookups of the stored fragments
   // Bus cycles as the renderer and the machine count them, independently of the memory's own
   // counters (tests compare the two).
   MemoryCounters renderer_words;  // depth tests and stores

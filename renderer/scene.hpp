@@ -3,12 +3,14 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
+#include "renderer/surface_texture.hpp"
 
 namespace fb76 {
 
@@ -16,6 +18,8 @@ struct SceneObject {
   std::string name;                  // for messages: the patch file's name
   std::vector<BezierPatch> patches;  // in world coordinates
   Real shade = 1;                    // s in i = s (L.N) + ambient
+  // The pattern that scales s, if any (shared: scenes are copied, patterns are not).
+  std::shared_ptr<const SurfaceTexture> texture;
 };
 
 struct Light {

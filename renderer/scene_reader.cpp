@@ -7,6 +7,8 @@
 
 #include <toml++/toml.h>
 
+#include "framebuffer/output_file.hpp"
+#include "framebuffer/picture_import.hpp"
 #include "renderer/input_error.hpp"
 #include "renderer/newell_format.hpp"
 
@@ -164,9 +166,36 @@ Mat4 object_transform(const TableReader& r) {
   return t * rotation(2, rotate.z) * rotation(1, rotate.y) * rotation(0, rotate.x) * s;
 }
 
+std::shared_ptr<const SurfaceTexture> read_texture(const std::filesystem::path& file, const toml::node& node,
+                                                   const std::string& object_context) {
+  const std::string context = "[object.texture] of " + object_context;
+  if (!node.is_table())
+    throw InputError(file, static_cast<int>(node.source().begin.line), "'texture' must be a table [object.texture]");
+  const toml::table& t = *node.as_table();
+  TableReader r(file, t, context, {"file", "wrap", "filter"});
+  if (!r.has("file"))
+    throw InputError(file, static_cast<int>(t.source().begin.line), context + " needs 'file', the pattern's picture");
+  const std::string wrap = r.string("wrap", "repeat");
+  if (wrap != "repeat" && wrap != "clamp")
+    r.fail_at("wrap", "unknown wrap mode '" + wrap + "': expected repeat or clamp");
+  const std::string filter_text = r.string("filter", "pyramid");
+  const auto filter = filter_named(filter_text);
+  if (!filter) r.fail_at("filter", "unknown filter '" + filter_text + "': expected one of " + kFilterNames);
+  const std::filesystem::path picture_file = file.parent_path() / r.string("file", "");
+  GreyPicture picture;
+  try {
+    picture = read_grey_picture(picture_file);
+  } catch (const FileError& e) {
+    r.fail_at("file", std::string("texture ") + e.what());
+  }
+  Texture texture(picture.width, picture.height, std::move(picture.pixels),
+                  wrap == "repeat" ? WrapMode::repeat : WrapMode::clamp);
+  return std::make_shared<const SurfaceTexture>(std::move(texture), *filter, picture_file);
+}
+
 SceneObject read_object(const std::filesystem::path& file, const toml::table& t, int number) {
   const std::string context = "[[object]] number " + std::to_string(number);
-  TableReader r(file, t, context, {"patches", "shade", "translate", "rotate", "scale"});
+  TableReader r(file, t, context, {"patches", "shade", "translate", "rotate", "scale", "texture"});
   if (!r.has("patches"))
     throw InputError(file, static_cast<int>(t.source().begin.line),
                      context + " needs 'patches', the patch file");
@@ -179,6 +208,7 @@ SceneObject read_object(const std::filesystem::path& file, const toml::table& t,
   object.shade = r.number("shade", 1, 0, 1);
   const std::filesystem::path patch_file = file.parent_path() / name;
   object.patches = read_newell_patches(patch_file);
+  if (const toml::node* texture = t.get("texture")) object.texture = read_texture(file, *texture, context);
   const Mat4 world_from_object = object_transform(r);
   for (BezierPatch& patch : object.patches)
     for (Vec3& p : patch.p) p = Vec3(world_from_object * Vec4(p, 1));

@@ -306,19 +306,22 @@ class Subdivider {
                           [&](const Vec2& o) { return glm::length(o - st) < 1e-6; }))
             continue;
           found[found_count++] = st;
-          emit_centre(piece, x, y, st, eye_depth);
+          emit_centre(piece, screen, x, y, st, eye_depth);
         }
         if (failed && found_count == 0) ++counts_.newton_failures;
       }
     }
   }
 
-  void emit_centre(const Piece& piece, int x, int y, Vec2 st, Real eye_depth) {
+  void emit_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, Vec2 st, Real eye_depth) {
     if (eye_depth < clip_.near || eye_depth > clip_.far) {
       ++counts_.clipped;
       return;
     }
-    emit_(Fragment{x, y, piece.u0 + st.x * piece.du, piece.v0 + st.y * piece.dv, eye_depth});
+    const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
+    emit_(Fragment{x, y, piece.u0 + st.x * piece.du, piece.v0 + st.y * piece.dv, eye_depth,
+                   {screen[0], screen[3], screen[12], screen[15]},
+                   {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}});
   }
 
   // The sign of the Jacobian at each corner of a rational patch is that of the cross product of

@@ -39,6 +39,11 @@ struct Fragment {
   int x, y;        // the pixel whose centre is covered
   Real u, v;       // the patch parameters of the surface point seen at that centre
   Real eye_depth;  // its eye-space distance along the view axis
+  // The leaf's four corners, exact points of the surface: on screen and in (u, v), in the
+  // order (u0, v0), (u0, v1), (u1, v0), (u1, v1). The texture filter builds its footprint
+  // from them (Blinn & Newell 1976).
+  std::array<Vec2, 4> corner_xy;
+  std::array<Vec2, 4> corner_uv;
 };
 
 struct SubdivisionCounts {

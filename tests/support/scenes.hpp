@@ -39,7 +39,7 @@ inline Scene scene_of(const Camera& camera, std::vector<BezierPatch> patches) {
   Scene s;
   s.camera = camera;
   s.light = Light{Vec3(0, 0, 1), 0.1};
-  s.objects.push_back(SceneObject{"test", std::move(patches), 0.8});
+  s.objects.push_back(SceneObject{"test", std::move(patches), 0.8, nullptr});
   return s;
 }
 

@@ -1,0 +1,39 @@
+#include "renderer/texture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fb76 {
+
+Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap)
+    : width_(width), height_(height), texels_(std::move(texels)), wrap_(wrap) {
+  if (width <= 0 || height <= 0 || texels_.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("texture: the texels do not match the size");
+}
+
+float Texture::texel(int i, int j) const {
+  if (wrap_ == WrapMode::repeat) {
+    i %= width_, j %= height_;
+    if (i < 0) i += width_;
+    if (j < 0) j += height_;
+  } else {
+    i = std::clamp(i, 0, width_ - 1);
+    j = std::clamp(j, 0, height_ - 1);
+  }
+  return texels_[static_cast<std::size_t>(j) * width_ + i];
+}
+
+Real Texture::bilinear(Real s, Real t) const {
+  // Texel centres sit at half-integers.
+  const Real x = s - Real(0.5), y = t - Real(0.5);
+  const Real fx = std::floor(x), fy = std::floor(y);
+  // Far outside the texture (a huge footprint) the integer conversion must not overflow.
+  const Real limit = 1e9;
+  const int i = static_cast<int>(std::clamp(fx, -limit, limit)), j = static_cast<int>(std::clamp(fy, -limit, limit));
+  const Real ax = x - fx, ay = y - fy;
+  return (1 - ay) * ((1 - ax) * texel(i, j) + ax * texel(i + 1, j)) +
+         ay * ((1 - ax) * texel(i, j + 1) + ax * texel(i + 1, j + 1));
+}
+
+}  // namespace fb76

@@ -1,0 +1,36 @@
+// A texture pattern: a grid of luminance texels in [0, 1] held in host memory (the PDP-11's
+// main memory, not the frame buffer), keyed to the surface by its patch parameters:
+// u runs along the texture's columns (x), v down its rows (y); texel (i, j) covers
+// [i/W, (i+1)/W) x [j/H, (j+1)/H), its centre at ((i + 1/2)/W, (j + 1/2)/H).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "renderer/real.hpp"
+
+namespace fb76 {
+
+enum class WrapMode { repeat, clamp };
+
+class Texture {
+ public:
+  Texture(int width, int height, std::vector<float> texels, WrapMode wrap = WrapMode::repeat);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  WrapMode wrap() const { return wrap_; }
+  const std::vector<float>& texels() const { return texels_; }
+
+  // The texel at integer coordinates, wrapped or clamped as the texture says.
+  float texel(int i, int j) const;
+  // Bilinear reconstruction at texel-space position (s, t) = (u W, v H).
+  Real bilinear(Real s, Real t) const;
+
+ private:
+  int width_, height_;
+  std::vector<float> texels_;
+  WrapMode wrap_;
+};
+
+}  // namespace fb76

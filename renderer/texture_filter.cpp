@@ -1,0 +1,131 @@
+#include "renderer/texture_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fb76 {
+
+const char* filter_name(FilterKind kind) {
+  switch (kind) {
+    case FilterKind::pyramid: return "pyramid";
+    case FilterKind::point: return "point";
+    case FilterKind::catmull: return "catmull";
+    case FilterKind::oiio_trilinear: return "oiio-trilinear";
+    case FilterKind::oiio_aniso: return "oiio-aniso";
+  }
+  return "?";
+}
+
+std::optional<FilterKind> filter_named(const std::string& name) {
+  for (FilterKind k : {FilterKind::pyramid, FilterKind::point, FilterKind::catmull, FilterKind::oiio_trilinear,
+                       FilterKind::oiio_aniso})
+    if (name == filter_name(k)) return k;
+  return std::nullopt;
+}
+
+FilterStats& FilterStats::operator+=(const FilterStats& o) {
+  lookups += o.lookups, taps += o.taps, max_taps = std::max(max_taps, o.max_taps);
+  strided += o.strided, magnified += o.magnified, degenerate += o.degenerate;
+  return *this;
+}
+
+namespace {
+
+// A weighting over screen offsets from the pixel centre: the pyramid of base 2x2 pixels,
+// 1 - max(|dx|, |dy|), or the box of one pixel.
+struct Kernel {
+  Real radius;  // in pixels
+  bool pyramid;
+  Real weight(Real dx, Real dy) const {
+    const Real m = std::max(std::abs(dx), std::abs(dy));
+    if (pyramid) return std::max(Real(0), 1 - m);
+    return m <= radius ? 1 : 0;
+  }
+};
+
+struct TexelMap {
+  Real cs, ct;              // the centre in texel coordinates
+  Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
+};
+
+// 8x8 points over the kernel's square, on the bilinear reconstruction.
+Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
+  constexpr int n = 8;
+  Real sum = 0, weights = 0;
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n; ++a) {
+      const Real dx = k.radius * (-1 + (2 * a + 1) / Real(n)), dy = k.radius * (-1 + (2 * b + 1) / Real(n));
+      const Real w = k.weight(dx, dy);
+      if (w <= 0) continue;
+      sum += w * t.bilinear(m.cs + m.j00 * dx + m.j01 * dy, m.ct + m.j10 * dx + m.j11 * dy);
+      weights += w;
+    }
+  stats.taps += n * n;
+  stats.max_taps = std::max<std::uint64_t>(stats.max_taps, n * n);
+  ++stats.magnified;
+  return sum / weights;
+}
+
+// The texels whose centres fall under the kernel mapped into the texture, each weighted by the
+// kernel at its centre's preimage on screen.
+Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
+  const Real ex = k.radius * (std::abs(m.j00) + std::abs(m.j01)), ey = k.radius * (std::abs(m.j10) + std::abs(m.j11));
+  const Real det = m.j00 * m.j11 - m.j01 * m.j10;
+  const Real box = (2 * ex + 1) * (2 * ey + 1);
+  if (!(box >= kMagnifyTexels) || !(std::abs(det) > 1e-12 * box)) return sample_reconstruction(t, m, k, stats);
+  const Real i00 = m.j11 / det, i01 = -m.j01 / det, i10 = -m.j10 / det, i11 = m.j00 / det;
+  // Bounded: a footprint reaching far beyond the texture is still summed on at most
+  // kMaxTaps lattice points (the lattice wraps or clamps like the texture).
+  const int i0 = static_cast<int>(std::floor(m.cs - ex)), i1 = static_cast<int>(std::ceil(m.cs + ex));
+  const int j0 = static_cast<int>(std::floor(m.ct - ey)), j1 = static_cast<int>(std::ceil(m.ct + ey));
+  int stride = static_cast<int>(std::max<Real>(1, std::floor(std::sqrt(box / kMaxTaps))));
+  const auto lattice = [&](int step) {
+    return static_cast<std::uint64_t>((i1 - i0) / step + 1) * static_cast<std::uint64_t>((j1 - j0) / step + 1);
+  };
+  while (lattice(stride) > kMaxTaps) ++stride;
+  if (stride > 1) ++stats.strided;
+  Real sum = 0, weights = 0;
+  std::uint64_t taps = 0;
+  for (int j = j0; j <= j1; j += stride)
+    for (int i = i0; i <= i1; i += stride) {
+      const Real ds = i + Real(0.5) - m.cs, dt = j + Real(0.5) - m.ct;
+      const Real w = k.weight(i00 * ds + i01 * dt, i10 * ds + i11 * dt);
+      ++taps;
+      if (w <= 0) continue;
+      sum += w * t.texel(i, j);
+      weights += w;
+    }
+  stats.taps += taps;
+  stats.max_taps = std::max(stats.max_taps, taps);
+  if (!(weights > 0)) return sample_reconstruction(t, m, k, stats);
+  return sum / weights;
+}
+
+// Footprints are clamped to a texture's worth of texels per pixel before the sum: beyond that
+// every pixel sees the whole texture anyway, and the numbers stay finite.
+TexelMap texel_map(const Texture& t, const Footprint& f) {
+  const Real w = t.width(), h = t.height(), cap = 4 * std::max(w, h);
+  const auto c = [cap](Real x) { return std::clamp(x, -cap, cap); };
+  return {f.uv.x * w, f.uv.y * h, c(f.du_dxy.x * w), c(f.du_dxy.y * w), c(f.dv_dxy.x * h), c(f.dv_dxy.y * h)};
+}
+
+}  // namespace
+
+Real filter_texture(const Texture& texture, const Footprint& footprint, FilterKind kind, FilterStats& stats) {
+  ++stats.lookups;
+  if (kind == FilterKind::oiio_trilinear || kind == FilterKind::oiio_aniso)
+    throw std::invalid_argument("filter_texture: OpenImageIO's filters are looked up by OiioTextureFilter");
+  if (footprint.degenerate) ++stats.degenerate;
+  const TexelMap m = texel_map(texture, footprint);
+  switch (kind) {
+    case FilterKind::point:
+      ++stats.taps;
+      stats.max_taps = std::max<std::uint64_t>(stats.max_taps, 1);
+      return texture.texel(static_cast<int>(std::floor(m.cs)), static_cast<int>(std::floor(m.ct)));
+    case FilterKind::catmull: return sum_texels(texture, m, Kernel{0.5, false}, stats);
+    default: return sum_texels(texture, m, Kernel{1, true}, stats);
+  }
+}
+
+}  // namespace fb76

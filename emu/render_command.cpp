@@ -24,12 +24,16 @@ struct RenderOptions {
   std::string layout = "utah";
   std::optional<int> bits;
   std::optional<int> dump_band;
+  std::string filter;
   bool stats = false;
 };
 
 void run_render(const RenderOptions& o) {
   const BandLayout layout = *layout_named(o.layout);
-  const Scene scene = read_scene(o.scene);
+  Scene scene = read_scene(o.scene);
+  if (!o.filter.empty())
+    for (SceneObject& object : scene.objects)
+      if (object.texture) object.texture = with_filter(*object.texture, *filter_named(o.filter));
   if (o.dump_band && *o.dump_band >= layout.band_count())
     throw std::invalid_argument("--dump-band " + std::to_string(*o.dump_band) + ": the layout has bands 0 to " +
                                 std::to_string(layout.band_count() - 1));
@@ -80,6 +84,8 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--bits", options->bits, "Bits per pixel of a PNG or TIFF: 8 or 16")
       ->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--filter", options->filter, std::string("Read every texture through this filter: ") + kFilterNames)
+      ->check(CLI::IsMember({"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"}));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
   cmd->callback([options] { run_render(*options); });
 }

@@ -15,4 +15,8 @@ Real SurfaceTexture::sample(const Footprint& footprint, FilterStats& stats) cons
   return std::clamp(t, Real(0), Real(1));
 }
 
+std::shared_ptr<const SurfaceTexture> with_filter(const SurfaceTexture& texture, FilterKind filter) {
+  return std::make_shared<const SurfaceTexture>(texture.texture(), filter, texture.file());
+}
+
 }  // namespace fb76

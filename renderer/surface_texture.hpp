@@ -29,4 +29,7 @@ class SurfaceTexture {
   std::unique_ptr<OiioTextureFilter> oiio_;  // for OpenImageIO's filters only
 };
 
+// The same pattern read through another filter (fb76 render --filter).
+std::shared_ptr<const SurfaceTexture> with_filter(const SurfaceTexture& texture, FilterKind filter);
+
 }  // namespace fb76

@@ -41,9 +41,11 @@ struct FilterStats {
 // each direction, k the smallest that keeps it at or under this many (silhouettes, grazing
 // views): the cost per pixel is bounded.
 inline constexpr std::uint64_t kMaxTaps = 4096;
-// Under this many texels the footprint is sampled at 8x8 points of the pixel square on the
-// bilinear reconstruction, so that magnification is smooth, not one texel repeated.
-inline constexpr Real kMagnifyTexels = 16;
+// Under this many texels in the footprint's bounding box the pyramid is integrated at 8x8
+// points of the pixel square on the bilinear reconstruction (so magnification is smooth, not one
+// texel repeated, and a footprint of a few texels is not judged by a handful of texel centres);
+// above it, by the sum over the texels themselves.
+inline constexpr Real kMagnifyTexels = 64;
 
 // The filters that fb76 computes itself (pyramid, point, catmull).
 Real filter_texture(const Texture& texture, const Footprint& footprint, FilterKind kind, FilterStats& stats);

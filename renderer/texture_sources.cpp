@@ -191,6 +191,26 @@ Texture reduce_picture(const GreyPicture& picture, int size) {
   return Texture(size, size, std::move(texels), WrapMode::clamp);
 }
 
+Texture checker_pattern(int size, int squares) {
+  std::vector<float> texels(static_cast<std::size_t>(size) * size);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i)
+      texels[static_cast<std::size_t>(j) * size + i] = ((i * squares / size + j * squares / size) % 2) ? 0.9f : 0.1f;
+  return Texture(size, size, std::move(texels), WrapMode::repeat);
+}
+
+Texture zone_plate_pattern(int size) {
+  std::vector<float> texels(static_cast<std::size_t>(size) * size);
+  const Real c = size / Real(2);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const Real x = i + Real(0.5) - c, y = j + Real(0.5) - c;
+      texels[static_cast<std::size_t>(j) * size + i] =
+          static_cast<float>(0.5 + 0.4 * std::cos(std::numbers::pi * (x * x + y * y) / size));
+    }
+  return Texture(size, size, std::move(texels), WrapMode::clamp);
+}
+
 std::vector<std::uint8_t> texture_bytes(const Texture& texture) {
   std::vector<std::uint8_t> bytes(texture.texels().size());
   for (std::size_t k = 0; k < bytes.size(); ++k)

@@ -43,6 +43,12 @@ Texture fourier_pattern(int size = 256, std::uint32_t seed = 1976, double expone
 // the source pixels each texel covers.
 Texture reduce_picture(const GreyPicture& picture, int size = 256);
 
+// For the aliasing measurements: a checkerboard of `squares` x `squares` (black 0.1, white
+// 0.9), and a zone plate 0.5 + 0.4 cos(pi r^2 / size) whose local frequency grows with the
+// distance r (in texels) from the centre up to the texture's own Nyquist limit at its edges.
+Texture checker_pattern(int size = 256, int squares = 32);
+Texture zone_plate_pattern(int size = 256);
+
 // 8-bit grey levels of a texture (for writing it as a picture).
 std::vector<std::uint8_t> texture_bytes(const Texture& texture);
 

@@ -20,9 +20,11 @@ add_executable(fb76_tests
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
   renderer/subdivision_test.cpp
+  renderer/texture_aliasing_test.cpp
+  renderer/texture_filter_test.cpp
   support/reference_tracer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fb76_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main PkgConfig::OIIO)
+target_link_libraries(fb76_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)
 target_compile_definitions(fb76_tests PRIVATE
   FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FB76_BINARY="$<TARGET_FILE:fb76>")

@@ -1,0 +1,160 @@
+// The texture filters on footprints chosen by the test: normalization, bias, magnification,
+// bounds and the wrap modes.
+#include "renderer/texture_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace fb76 {
+namespace {
+
+Texture constant_texture(float value, WrapMode wrap = WrapMode::repeat) {
+  return Texture(256, 256, std::vector<float>(256 * 256, value), wrap);
+}
+
+// A ramp in u: texel (i, j) holds u at its centre.
+Texture ramp_texture() {
+  std::vector<float> t(256 * 256);
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 256; ++i) t[j * 256 + i] = static_cast<float>((i + 0.5) / 256);
+  return Texture(256, 256, std::move(t), WrapMode::clamp);
+}
+
+// Footprints of every kind: from far under a texel to far over the texture, stretched,
+// sheared and turned.
+std::vector<Footprint> footprints(std::uint32_t seed, int n, Real centre_margin = 0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> unit(0, 1), angle(0, 6.2831853);
+  std::vector<Footprint> out;
+  for (int k = 0; k < n; ++k) {
+    const Real scale = std::pow(10.0, -4 + 6 * unit(rng)) / 256;  // 1e-4 to 100 texels per pixel
+    const Real stretch = std::pow(10.0, 2 * unit(rng)), a = angle(rng), shear = unit(rng) - 0.5;
+    const Vec2 e1 = scale * stretch * Vec2(std::cos(a), std::sin(a)), e2 = scale * Vec2(-std::sin(a) + shear, std::cos(a));
+    Footprint f;
+    f.uv = Vec2(centre_margin + (1 - 2 * centre_margin) * unit(rng), centre_margin + (1 - 2 * centre_margin) * unit(rng));
+    f.du_dxy = Vec2(e1.x, e2.x);
+    f.dv_dxy = Vec2(e1.y, e2.y);
+    out.push_back(f);
+  }
+  return out;
+}
+
+constexpr FilterKind kOwnFilters[] = {FilterKind::pyramid, FilterKind::catmull, FilterKind::point};
+
+TEST(TextureFilter, ConstantTextureGivesTheConstantWhateverTheFootprint) {
+  for (WrapMode wrap : {WrapMode::repeat, WrapMode::clamp}) {
+    const Texture t = constant_texture(0.6180339f, wrap);
+    for (FilterKind kind : kOwnFilters) {
+      FilterStats stats;
+      for (const Footprint& f : footprints(7, 3000)) {
+        const Real r = filter_texture(t, f, kind, stats);
+        ASSERT_NEAR(r, 0.6180339, 0.5 / 65535) << filter_name(kind);  // within half a 16-bit step
+      }
+      EXPECT_LE(stats.max_taps, kMaxTaps);
+    }
+  }
+}
+
+TEST(TextureFilter, RampInUIsReproducedWithoutBias) {
+  const Texture t = ramp_texture();
+  for (FilterKind kind : {FilterKind::pyramid, FilterKind::catmull}) {
+    FilterStats stats;
+    double sum = 0, worst = 0;
+    int n = 0;
+    // Footprints wholly inside the texture (no clamping at the edges), up to ~20 texels wide.
+    for (Footprint f : footprints(11, 5000, 0.2)) {
+      const Real reach = 2 * 256 * (std::abs(f.du_dxy.x) + std::abs(f.du_dxy.y));
+      if (reach > 40) continue;
+      const double error = filter_texture(t, f, kind, stats) - f.uv.x;
+      sum += error, worst = std::max(worst, std::abs(error)), ++n;
+    }
+    ASSERT_GT(n, 2000);
+    EXPECT_LT(std::abs(sum / n), 2e-4) << filter_name(kind) << " mean error";
+    EXPECT_LT(worst, 0.02) << filter_name(kind);
+  }
+}
+
+TEST(TextureFilter, MagnificationReconstructsBilinearlyNotOneTexel) {
+  // Two texels, black and white side by side; a tiny footprint between their centres.
+  std::vector<float> t(256 * 256, 0);
+  for (int j = 0; j < 256; ++j) t[j * 256 + 129] = 1;
+  const Texture tex(256, 256, std::move(t), WrapMode::clamp);
+  FilterStats stats;
+  Footprint f;
+  f.du_dxy = Vec2(1e-5, 0);
+  f.dv_dxy = Vec2(0, 1e-5);
+  f.uv = Vec2((128.5 + 0.25) / 256, 0.5);
+  EXPECT_NEAR(filter_texture(tex, f, FilterKind::pyramid, stats), 0.25, 1e-3);
+  f.uv = Vec2((128.5 + 0.75) / 256, 0.5);
+  EXPECT_NEAR(filter_texture(tex, f, FilterKind::pyramid, stats), 0.75, 1e-3);
+  EXPECT_EQ(stats.magnified, 2u);
+  EXPECT_EQ(filter_texture(tex, f, FilterKind::point, stats), 1.0f);  // point sampling does not
+}
+
+TEST(TextureFilter, PyramidWeightsTheFootprintAsTheTestComputesIt) {
+  // A footprint of exactly 8 texels per pixel, axis-aligned: the sum over the 16x16-texel
+  // square of 1 - max(|dx|, |dy|) weights, computed here directly.
+  std::vector<float> t(256 * 256);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> unit(0, 1);
+  for (float& x : t) x = unit(rng);
+  const Texture tex(256, 256, t, WrapMode::repeat);
+  Footprint f;
+  f.uv = Vec2(100.0 / 256, 60.0 / 256);
+  f.du_dxy = Vec2(8.0 / 256, 0);
+  f.dv_dxy = Vec2(0, 8.0 / 256);
+  double sum = 0, weights = 0;
+  for (int j = 44; j < 76; ++j)
+    for (int i = 84; i < 116; ++i) {
+      const double dx = (i + 0.5 - 100) / 8, dy = (j + 0.5 - 60) / 8;
+      const double w = std::max(0.0, 1 - std::max(std::abs(dx), std::abs(dy)));
+      sum += w * t[j * 256 + i], weights += w;
+    }
+  FilterStats stats;
+  EXPECT_NEAR(filter_texture(tex, f, FilterKind::pyramid, stats), sum / weights, 1e-9);
+}
+
+TEST(TextureFilter, DegenerateAndEnormousFootprintsStayFiniteAndBounded) {
+  const Texture t = ramp_texture();
+  FilterStats stats;
+  Footprint f;
+  f.uv = Vec2(0.3, 0.4);
+  f.degenerate = true;
+  f.du_dxy = f.dv_dxy = Vec2(0);
+  EXPECT_NEAR(filter_texture(t, f, FilterKind::pyramid, stats), 0.3, 1e-3);  // reconstructs at the centre
+  f.degenerate = false;
+  f.du_dxy = Vec2(1e30, -1e29);
+  f.dv_dxy = Vec2(3e30, 1e30);
+  const Real huge = filter_texture(t, f, FilterKind::pyramid, stats);
+  EXPECT_TRUE(std::isfinite(huge));
+  EXPECT_GE(huge, 0);
+  EXPECT_LE(huge, 1);
+  f.du_dxy = Vec2(1, 1e-300);  // a line, not an area
+  f.dv_dxy = Vec2(1, 1e-300);
+  EXPECT_TRUE(std::isfinite(filter_texture(t, f, FilterKind::pyramid, stats)));
+  EXPECT_LE(stats.max_taps, kMaxTaps);
+}
+
+TEST(TextureFilter, WrapModes) {
+  std::vector<float> t(4 * 4, 0);
+  t[0] = 1;  // texel (0, 0)
+  const Texture repeat(4, 4, t, WrapMode::repeat), clamp(4, 4, t, WrapMode::clamp);
+  EXPECT_EQ(repeat.texel(4, 4), 1);
+  EXPECT_EQ(repeat.texel(-4, 0), 1);
+  EXPECT_EQ(clamp.texel(-5, -1), 1);
+  EXPECT_EQ(clamp.texel(4, 4), 0);
+  // Bilinear half way across the wrap of a repeating texture mixes texel 3 and texel 0.
+  EXPECT_NEAR(repeat.bilinear(0.0, 0.5), 0.5, 1e-12);
+  EXPECT_NEAR(clamp.bilinear(0.0, 0.5), 1.0, 1e-12);
+}
+
+TEST(TextureFilter, NamesAndTheirList) {
+  for (const char* name : {"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"})
+    EXPECT_EQ(filter_name(*filter_named(name)), std::string(name));
+  EXPECT_FALSE(filter_named("mipmap"));
+}
+
+}  // namespace
+}  // namespace fb76

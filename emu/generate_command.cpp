@@ -46,8 +46,9 @@ void run_generate(const GenerateOptions& o) {
     const Anamorph a;
     write_newell_patches(o.output, {a.patch()},
                          "Anamorphic patch for a cylindrical mirror (fb76 generate anamorph; renderer/anamorph.hpp):\n"
-                         "radius " + std::to_string(a.radius) + ", eye elevation " + std::to_string(a.elevation_degrees) +
-                             " degrees, least-squares bicubic fit of the closed form.");
+                         "radius " + std::to_string(a.radius) + ", eye " + std::to_string(a.eye_distance) +
+                             " away at " + std::to_string(a.elevation_degrees) +
+                             " degrees elevation; least-squares bicubic fit of the reflected rays.");
   }
   std::cout << "wrote " << o.output << '\n';
 }

@@ -10,7 +10,23 @@ Vec2 Anamorph::mirror_point(Real u, Real v) const {
   return {std::asin(a), top + (bottom - top) * v};
 }
 
+Vec3 Anamorph::eye() const {
+  const Real a = elevation_degrees * std::numbers::pi / 180;
+  return {0, -eye_distance * std::cos(a), eye_distance * std::sin(a)};
+}
+
 Vec3 Anamorph::page_point(Real u, Real v) const {
+  if (eye_distance <= 0) return page_point_at_infinity(u, v);
+  // The ray from the eye to the mirror point, reflected there, continued down to the page.
+  const Vec2 m = mirror_point(u, v);
+  const Vec3 c(radius * std::sin(m.x), -radius * std::cos(m.x), m.y);
+  const Vec3 n(std::sin(m.x), -std::cos(m.x), 0);
+  const Vec3 d = glm::normalize(c - eye());
+  const Vec3 r = d - 2 * glm::dot(d, n) * n;
+  return c + (-c.z / r.z) * r;
+}
+
+Vec3 Anamorph::page_point_at_infinity(Real u, Real v) const {
   const Vec2 m = mirror_point(u, v);
   const Real phi = m.x, h = m.y;
   const Real reach = h / std::tan(elevation_degrees * std::numbers::pi / 180);

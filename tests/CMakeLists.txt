@@ -15,6 +15,7 @@ add_executable(fb76_tests
   framebuffer/picture_export_test.cpp
   framebuffer/word_test.cpp
   renderer/accuracy_test.cpp
+  renderer/anamorph_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
   renderer/newell_format_test.cpp
@@ -22,6 +23,7 @@ add_executable(fb76_tests
   renderer/subdivision_test.cpp
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp
+  renderer/texture_sources_test.cpp
   support/reference_tracer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)

@@ -24,6 +24,7 @@ add_executable(fb76_tests
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp
   renderer/texture_sources_test.cpp
+  renderer/textured_teapot_test.cpp
   support/reference_tracer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)

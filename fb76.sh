@@ -40,9 +40,8 @@ figures() {
   local out=${1:-out/figures}
   build release
   mkdir -p "$out"
-  local fb76=build/release/emu/fb76
   echo "fb76: rendering the paper's figures into $out"
-  "$fb76" render fixtures/scenes/teapot.toml -o "$out/teapot.png"
+  build/release/emu/fb76 figures --out "$out"
   echo "fb76: the figures are in $(cd "$out" && pwd)"
 }
 

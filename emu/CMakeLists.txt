@@ -3,6 +3,7 @@
 add_library(fb76_emu
   band_scheduler.cpp
   dump_description.cpp
+  figures_command.cpp
   generate_command.cpp
   pixel_inspector.cpp
   render_command.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "emu/command_exit.hpp"
+#include "emu/figures_command.hpp"
 #include "emu/generate_command.hpp"
 #include "emu/render_command.hpp"
 #ifdef FB76_HAVE_VIEWER
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   fb76::add_render_command(app);
   fb76::add_generate_command(app);
+  fb76::add_figures_command(app);
 #ifdef FB76_HAVE_VIEWER
   fb76::add_view_command(app);
 #endif

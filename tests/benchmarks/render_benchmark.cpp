@@ -9,8 +9,10 @@
 namespace fb76 {
 namespace {
 
+Scene scene_named(const char* name) { return read_scene(std::string(FB76_SOURCE_DIR) + "/fixtures/scenes/" + name); }
+
 const Scene& teapot() {
-  static const Scene scene = read_scene(std::string(FB76_SOURCE_DIR) + "/fixtures/scenes/teapot.toml");
+  static const Scene scene = scene_named("teapot.toml");
   return scene;
 }
 
@@ -46,9 +48,30 @@ void TeapotSubdivisionOnly(benchmark::State& state) {
   report(state, fragments);
 }
 
+// The textured teapot of figure 2 (grid), with the paper's pyramid and with point sampling:
+// against TeapotUtahBands, the share of the time that texture filtering takes.
+void TexturedTeapot(benchmark::State& state, FilterKind kind) {
+  Scene scene = scene_named("fig2-grid.toml");
+  scene.objects[0].texture = with_filter(*scene.objects[0].texture, kind);
+  Memory memory;
+  std::uint64_t fragments = 0, taps = 0, lookups = 0, max_taps = 0;
+  for (auto _ : state) {
+    const JobResult job = run_job(scene, BandLayout::utah(), memory);
+    fragments += job.stats.fragments, taps += job.stats.texture.taps, lookups += job.stats.texture.lookups;
+    max_taps = std::max(max_taps, job.stats.texture.max_taps);
+  }
+  report(state, fragments);
+  state.counters["texels/lookup"] = static_cast<double>(taps) / static_cast<double>(lookups);
+  state.counters["max texels"] = static_cast<double>(max_taps);
+}
+void TexturedTeapotPyramid(benchmark::State& state) { TexturedTeapot(state, FilterKind::pyramid); }
+void TexturedTeapotPoint(benchmark::State& state) { TexturedTeapot(state, FilterKind::point); }
+
 BENCHMARK(TeapotUtahBands)->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotSingleBand)->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotSubdivisionOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(TexturedTeapotPyramid)->Unit(benchmark::kMillisecond);
+BENCHMARK(TexturedTeapotPoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace fb76

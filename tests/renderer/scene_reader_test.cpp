@@ -61,7 +61,7 @@ TEST_F(SceneErrors, UnknownKeysNameTheLineAndTheValidKeys) {
             "projection, up");
   EXPECT_EQ(error_of(camera + object + "colour = 1\n"),
             "5: unknown key 'colour' in [[object]] number 1: expected one of patches, rotate, scale, "
-            "shade, translate");
+            "shade, texture, translate");
   EXPECT_EQ(error_of(camera + object + "[lights]\n"),
             "5: unknown key 'lights' in the scene: expected one of camera, light, object");
 }

@@ -55,6 +55,7 @@ void run_figures(const std::string& out, const std::string& fixtures) {
   for (const Figure& f : kFigures) {
     ++number;
     const Scene scene = read_scene(std::filesystem::path(fixtures) / "scenes" / f.scene);
+    for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
     Memory memory;
     const JobResult job = run_job(scene, BandLayout::utah(), memory);
     const auto picture = std::filesystem::path(out) / (std::string(f.name) + ".png");

@@ -35,6 +35,8 @@ void run_generate(const GenerateOptions& o) {
     write_texture(sketch_pattern(o.size, o.seed.value_or(1975)), o.output);
   } else if (o.source == "fourier") {
     write_texture(fourier_pattern(o.size, o.seed.value_or(1976)), o.output);
+  } else if (o.source == "room") {
+    write_texture(room_environment(2 * o.size, o.size), o.output);
   } else if (o.source == "checker") {
     write_texture(checker_pattern(o.size), o.output);
   } else if (o.source == "zoneplate") {
@@ -60,9 +62,10 @@ void add_generate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("generate", "Make a texture pattern or the anamorphic patch of figures 2-6");
   cmd->add_option("source", o->source,
                   "grid (fig. 2), sketch (fig. 3), photo (fig. 4, with --from), anamorph (fig. 5, a patch file), "
-                  "fourier (fig. 6); checker, zoneplate (aliasing measurements)")
+                  "fourier (fig. 6); room (the environment of figs. 8 and 10, 2*size x size); checker, zoneplate "
+                  "(aliasing measurements)")
       ->required()
-      ->check(CLI::IsMember({"grid", "sketch", "photo", "anamorph", "fourier", "checker", "zoneplate"}));
+      ->check(CLI::IsMember({"grid", "sketch", "photo", "anamorph", "fourier", "room", "checker", "zoneplate"}));
   cmd->add_option("-o,--output", o->output, "File to write: .png for patterns, .txt for the patch")->required();
   cmd->add_option("--from", o->from, "photo: the photograph to reduce")->check(CLI::ExistingFile);
   cmd->add_option("--size", o->size, "Pattern size in texels")->check(CLI::Range(8, 4096))->capture_default_str();

@@ -31,6 +31,7 @@ struct RenderOptions {
 void run_render(const RenderOptions& o) {
   const BandLayout layout = *layout_named(o.layout);
   Scene scene = read_scene(o.scene);
+  for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
   if (!o.filter.empty())
     for (SceneObject& object : scene.objects)
       if (object.texture) object.texture = with_filter(*object.texture, *filter_named(o.filter));

@@ -55,6 +55,7 @@ std::pair<double, double> parse_pair(const std::string& text, char sep, const ch
 int view_scene(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(o.layout.value_or("utah"));
   const Scene scene = read_scene(o.input);
+  for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
   Memory memory(layout.memory_words());
   RunControl control;
   memory.set_monitor(&control);

@@ -1,5 +1,6 @@
 #include "renderer/band_renderer.hpp"
 
+#include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/texture_footprint.hpp"
 
@@ -27,8 +28,9 @@ class FragmentStore {
       ++stats_.depth_test_failures;
       return;
     }
-    const Vec3 n = normal_towards_viewer(patch, f);
-    const IntensityWord intensity = IntensityWord::from_real(lambert(scene_.scene.light, shade(patch, f), n));
+    const SurfaceSample sample = surface_sample(patch, f);
+    const Vec3& n = sample.n;
+    const IntensityWord intensity = IntensityWord::from_real(fb76::intensity(scene_.scene.light, *patch.object, sample));
     memory_.write_word(layout_.depth_address(f.x, line), depth.bits());
     memory_.write_word(layout_.intensity_address(f.x, line), intensity.bits());
     stats_.renderer_words.word_writes += 2;
@@ -36,18 +38,36 @@ class FragmentStore {
   }
 
  private:
-  // The surface shade s, scaled by the filtered texture pattern where there is one.
-  Real shade(const ScreenPatchEntry& patch, const Fragment& f) const {
-    const SurfaceTexture* texture = patch.object->texture.get();
-    if (!texture) return patch.object->shade;
-    const Footprint footprint = footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv);
-    return patch.object->shade * texture->sample(footprint, stats_.texture);
+  // What the lighting model needs at the fragment: normal, view vector, pattern, environment.
+  SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f) const {
+    const SurfacePoint sp = patch.world->evaluate(f.u, f.v);
+    SurfaceSample s;
+    s.v = scene_.projection.to_viewer(sp.position);
+    s.n = towards(patch.world->normal(f.u, f.v), s.v);
+    if (const SurfaceTexture* texture = patch.object->texture.get())
+      s.pattern = texture->sample(footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv), stats_.texture);
+    if (patch.object->reflectivity > 0 && scene_.scene.environment)
+      s.reflected = reflected(*scene_.scene.environment, patch, f, sp.position, s.n, s.v);
+    return s;
   }
 
-  Vec3 normal_towards_viewer(const ScreenPatchEntry& patch, const Fragment& f) const {
-    const Vec3 position = patch.world->evaluate(f.u, f.v).position;
-    const Vec3 n = patch.world->normal(f.u, f.v);
-    return glm::dot(n, scene_.projection.to_viewer(position)) < 0 ? -n : n;
+  static Vec3 towards(const Vec3& n, const Vec3& v) { return glm::dot(n, v) < 0 ? -n : n; }
+
+  // The environment seen in the mirror direction at the centre and at the fragment's corners.
+  Real reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f, const Vec3& p,
+                 const Vec3& n, const Vec3& v) const {
+    const Vec3 axis = -scene_.projection.forward();
+    const auto seen = [&](const Vec3& at, const Vec3& normal, const Vec3& to_viewer) {
+      const Vec3 view = env.view == ReflectionView::paper ? axis : to_viewer;
+      return env.seen_direction(at, mirror_direction(towards(normal, view), view));
+    };
+    std::array<Vec3, 4> corners;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 uv = f.corner_uv[k];
+      const Vec3 q = patch.world->evaluate(uv.x, uv.y).position;
+      corners[k] = seen(q, patch.world->normal(uv.x, uv.y), scene_.projection.to_viewer(q));
+    }
+    return env.sample(seen(p, n, v), corners, f.corner_xy, stats_.environment);
   }
 
   const ScreenScene& scene_;

@@ -33,6 +33,8 @@ class ScreenProjection {
   // Unit vector from p towards the viewer.
   Vec3 to_viewer(const Vec3& p) const;
   Projection projection() const { return projection_; }
+  // Unit vector along the view axis, from the eye into the scene.
+  const Vec3& forward() const { return forward_; }
 
  private:
   Mat4 screen_from_world_;

@@ -27,6 +27,10 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
     line("footprints magnified", s.texture.magnified);
     line("footprints degenerate", s.texture.degenerate);
   }
+  if (s.environment.lookups > 0) {
+    line("environment lookups", s.environment.lookups);
+    line("env texels per lookup", static_cast<double>(s.environment.taps) / static_cast<double>(s.environment.lookups));
+  }
   line("renderer word reads", s.renderer_words.word_reads);
   line("renderer word writes", s.renderer_words.word_writes);
   line("machine word reads", s.machine_words.word_reads);

@@ -19,6 +19,7 @@ struct RenderStats {
   std::uint64_t fragments = 0;           // covered pixel centres inside the depth range
   std::uint64_t depth_test_failures = 0; // fragments behind what the depth plane held
   FilterStats texture;                   // texture lookups of the stored fragments
+  FilterStats environment;               // environment lookups of the stored fragments
   // Bus cycles as the renderer and the machine count them, independently of the memory's own
   // counters (tests compare the two).
   MemoryCounters renderer_words;  // depth tests and stores

@@ -10,6 +10,7 @@
 
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
+#include "renderer/environment.hpp"
 #include "renderer/surface_texture.hpp"
 
 namespace fb76 {
@@ -17,9 +18,12 @@ namespace fb76 {
 struct SceneObject {
   std::string name;                  // for messages: the patch file's name
   std::vector<BezierPatch> patches;  // in world coordinates
-  Real shade = 1;                    // s in i = s (L.N) + ambient
-  // The pattern that scales s, if any (shared: scenes are copied, patterns are not).
+  Real shade = 1;                    // s in i = s T (L.N) + g (L'.N)^n + r E + ambient
+  // The pattern T that scales s, if any (shared: scenes are copied, patterns are not).
   std::shared_ptr<const SurfaceTexture> texture;
+  Real glossiness = 0;    // g, 0 to 1: the highlight's strength
+  Real exponent = 60;     // n: the highlight's sharpness
+  Real reflectivity = 0;  // r, 0 to 1: the share of the environment E reflected
 };
 
 struct Light {
@@ -34,6 +38,8 @@ struct Scene {
   // Depth range of the 16-bit depth words; unset means "set tightly from the scene's bounds".
   std::optional<Real> near;
   std::optional<Real> far;
+  std::optional<Environment> environment;  // what reflective objects mirror
+  std::vector<std::string> warnings;       // "file:line: warning: ..." for the user
 };
 
 }  // namespace fb76

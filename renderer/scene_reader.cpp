@@ -141,6 +141,43 @@ Light read_light(const std::filesystem::path& file, const toml::table& t) {
   return light;
 }
 
+Environment read_environment(const std::filesystem::path& file, const toml::table& t, Scene& scene) {
+  TableReader r(file, t, "[environment]", {"file", "model", "view", "filter", "centre", "radius"});
+  if (!r.has("file"))
+    throw InputError(file, static_cast<int>(t.source().begin.line), "[environment] needs 'file', the lat-long map");
+  Environment env;
+  const std::string model = r.string("model", "infinite");
+  if (model != "infinite" && model != "finite")
+    r.fail_at("model", "unknown environment model '" + model + "': expected infinite or finite");
+  env.model = model == "finite" ? EnvironmentModel::finite_sphere : EnvironmentModel::infinite_sphere;
+  const std::string view = r.string("view", "per-pixel");
+  if (view != "per-pixel" && view != "paper") r.fail_at("view", "unknown view '" + view + "': expected per-pixel or paper");
+  env.view = view == "paper" ? ReflectionView::paper : ReflectionView::per_pixel;
+  const std::string filter_text = r.string("filter", "pyramid");
+  const auto filter = filter_named(filter_text);
+  if (!filter || *filter == FilterKind::oiio_trilinear || *filter == FilterKind::oiio_aniso)
+    r.fail_at("filter", "unknown environment filter '" + filter_text + "': expected one of pyramid, point, catmull");
+  env.filter = *filter;
+  env.centre = r.vector("centre", env.centre);
+  env.radius = r.number("radius", env.radius, 1e-9, 1e30);
+  const std::filesystem::path map_file = file.parent_path() / r.string("file", "");
+  GreyPicture picture;
+  try {
+    picture = read_grey_picture(map_file);
+  } catch (const FileError& e) {
+    r.fail_at("file", std::string("environment ") + e.what());
+  }
+  if (picture.width != 2 * picture.height)
+    scene.warnings.push_back(file.string() + ":" + std::to_string(t.get("file")->source().begin.line) +
+                             ": warning: the environment map " + map_file.string() + " is " +
+                             std::to_string(picture.width) + "x" + std::to_string(picture.height) +
+                             ", not 2:1; it is mapped all the same, its width to 360 degrees of azimuth and its "
+                             "height to 180 degrees of polar angle, so its texels are not square in angle");
+  env.map = std::make_shared<const Texture>(picture.width, picture.height, std::move(picture.pixels), WrapMode::repeat,
+                                            WrapMode::clamp);
+  return env;
+}
+
 Mat4 object_transform(const TableReader& r) {
   const Vec3 translate = r.vector("translate", Vec3(0));
   const Vec3 rotate = r.vector("rotate", Vec3(0)) * (std::numbers::pi / 180);
@@ -195,7 +232,9 @@ std::shared_ptr<const SurfaceTexture> read_texture(const std::filesystem::path& 
 
 SceneObject read_object(const std::filesystem::path& file, const toml::table& t, int number) {
   const std::string context = "[[object]] number " + std::to_string(number);
-  TableReader r(file, t, context, {"patches", "shade", "translate", "rotate", "scale", "texture"});
+  TableReader r(file, t, context,
+                {"patches", "shade", "translate", "rotate", "scale", "texture", "glossiness", "exponent",
+                 "reflectivity"});
   if (!r.has("patches"))
     throw InputError(file, static_cast<int>(t.source().begin.line),
                      context + " needs 'patches', the patch file");
@@ -206,6 +245,9 @@ SceneObject read_object(const std::filesystem::path& file, const toml::table& t,
   SceneObject object;
   object.name = name;
   object.shade = r.number("shade", 1, 0, 1);
+  object.glossiness = r.number("glossiness", 0, 0, 1);
+  object.exponent = r.number("exponent", 60, 0, 1e6);
+  object.reflectivity = r.number("reflectivity", 0, 0, 1);
   const std::filesystem::path patch_file = file.parent_path() / name;
   object.patches = read_newell_patches(patch_file);
   if (const toml::node* texture = t.get("texture")) object.texture = read_texture(file, *texture, context);
@@ -224,11 +266,13 @@ Scene read_scene(const std::filesystem::path& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
   }
-  TableReader top(path, root, "the scene", {"camera", "light", "object"});
+  TableReader top(path, root, "the scene", {"camera", "light", "object", "environment"});
 
   Scene scene;
   scene.camera = read_camera(path, subtable(path, root, "camera", true), scene);
   scene.light = read_light(path, subtable(path, root, "light", false));
+  if (root.contains("environment"))
+    scene.environment = read_environment(path, subtable(path, root, "environment", true), scene);
 
   const toml::node* objects = root.get("object");
   if (!objects) throw InputError(path, 1, "no [[object]]: a scene needs at least one object");

@@ -1,19 +1,41 @@
-// Lambert's cosine law with an ambient term (Blinn & Newell 1976, "Reflection in Curved
-// Surfaces"): i = s max(0, L.N) + ambient. The result is a real number; it is quantized once,
-// when it is stored as an intensity word.
+// The lighting model of Blinn & Newell 1976 ("Reflection in Curved Surfaces", "Combinations of
+// Techniques"): Lambert's law for the diffuse shade, scaled by the texture pattern; a highlight
+// from a virtual light L' halfway between the light and the viewer, i = s (L.N) + g (L'.N)^n,
+// not scaled by the pattern (it is reflected at the surface, unaffected by the pigment); and the
+// environment's reflected intensity E scaled by the reflectivity. The sum is a real number,
+// quantized once when the intensity word is stored (over 1 saturates to white).
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "renderer/real.hpp"
 #include "renderer/scene.hpp"
 
 namespace fb76 {
 
-// n: unit normal turned towards the viewer (surfaces are two-sided: the inside of the teapot
-// seen past the lid is lit like the outside).
+struct SurfaceSample {
+  Vec3 n;                // unit normal turned towards the viewer (surfaces are two-sided)
+  Vec3 v;                // unit vector towards the viewer
+  Real pattern = 1;      // T, the filtered texture (1 without one)
+  Real reflected = 0;    // E, the filtered environment (0 without one)
+};
+
 inline Real lambert(const Light& light, Real shade, const Vec3& n) {
-  return shade * std::max(Real(0), glm::dot(light.direction, n)) + light.ambient;
+  return shade * std::max(Real(0), glm::dot(light.direction, n));
+}
+
+inline Real highlight(const Light& light, Real glossiness, Real exponent, const Vec3& n, const Vec3& v) {
+  if (glossiness <= 0) return 0;
+  const Vec3 halfway = light.direction + v;
+  const Real length = glm::length(halfway);
+  if (!(length > 0)) return 0;  // light exactly behind the surface from the eye: no halfway
+  return glossiness * std::pow(std::max(Real(0), glm::dot(halfway / length, n)), exponent);
+}
+
+inline Real intensity(const Light& light, const SceneObject& o, const SurfaceSample& s) {
+  return lambert(light, o.shade * s.pattern, s.n) + highlight(light, o.glossiness, o.exponent, s.n, s.v) +
+         o.reflectivity * s.reflected + light.ambient;
 }
 
 }  // namespace fb76

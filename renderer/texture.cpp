@@ -7,21 +7,24 @@
 namespace fb76 {
 
 Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap)
-    : width_(width), height_(height), texels_(std::move(texels)), wrap_(wrap) {
+    : Texture(width, height, std::move(texels), wrap, wrap) {}
+
+Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap_s, WrapMode wrap_t)
+    : width_(width), height_(height), texels_(std::move(texels)), wrap_s_(wrap_s), wrap_t_(wrap_t) {
   if (width <= 0 || height <= 0 || texels_.size() != static_cast<std::size_t>(width) * height)
     throw std::invalid_argument("texture: the texels do not match the size");
 }
 
+namespace {
+int wrapped(int i, int n, WrapMode wrap) {
+  if (wrap == WrapMode::clamp) return std::clamp(i, 0, n - 1);
+  i %= n;
+  return i < 0 ? i + n : i;
+}
+}  // namespace
+
 float Texture::texel(int i, int j) const {
-  if (wrap_ == WrapMode::repeat) {
-    i %= width_, j %= height_;
-    if (i < 0) i += width_;
-    if (j < 0) j += height_;
-  } else {
-    i = std::clamp(i, 0, width_ - 1);
-    j = std::clamp(j, 0, height_ - 1);
-  }
-  return texels_[static_cast<std::size_t>(j) * width_ + i];
+  return texels_[static_cast<std::size_t>(wrapped(j, height_, wrap_t_)) * width_ + wrapped(i, width_, wrap_s_)];
 }
 
 Real Texture::bilinear(Real s, Real t) const {

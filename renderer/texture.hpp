@@ -16,10 +16,15 @@ enum class WrapMode { repeat, clamp };
 class Texture {
  public:
   Texture(int width, int height, std::vector<float> texels, WrapMode wrap = WrapMode::repeat);
+  // Different wraps across (s, columns) and down (t, rows): an environment map repeats in
+  // azimuth and clamps at the poles.
+  Texture(int width, int height, std::vector<float> texels, WrapMode wrap_s, WrapMode wrap_t);
 
   int width() const { return width_; }
   int height() const { return height_; }
-  WrapMode wrap() const { return wrap_; }
+  WrapMode wrap() const { return wrap_s_; }
+  WrapMode wrap_s() const { return wrap_s_; }
+  WrapMode wrap_t() const { return wrap_t_; }
   const std::vector<float>& texels() const { return texels_; }
 
   // The texel at integer coordinates, wrapped or clamped as the texture says.
@@ -30,7 +35,7 @@ class Texture {
  private:
   int width_, height_;
   std::vector<float> texels_;
-  WrapMode wrap_;
+  WrapMode wrap_s_, wrap_t_;
 };
 
 }  // namespace fb76

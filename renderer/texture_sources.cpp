@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -209,6 +210,75 @@ Texture zone_plate_pattern(int size) {
           static_cast<float>(0.5 + 0.4 * std::cos(std::numbers::pi * (x * x + y * y) / size));
     }
   return Texture(size, size, std::move(texels), WrapMode::clamp);
+}
+
+namespace {
+
+// What a ray from the room's centre (the teapot's middle) in direction d sees. The room is the
+// box [-6, 6] x [-6, 6] x [-1.5, 3.5] around it (the floor under the teapot's base).
+Real room_radiance(const Vec3& d) {
+  constexpr Real half = 6, floor_z = -1.5, ceiling_z = 3.5;
+  Real t = std::numeric_limits<Real>::max();
+  int face = -1;  // 0 +x, 1 -x, 2 +y, 3 -y, 4 floor, 5 ceiling
+  const auto hit = [&](Real plane, Real component, int which) {
+    if (component == 0) return;
+    const Real k = plane / component;
+    if (k > 0 && k < t) t = k, face = which;
+  };
+  hit(half, d.x, 0), hit(-half, d.x, 1), hit(half, d.y, 2), hit(-half, d.y, 3), hit(floor_z, d.z, 4), hit(ceiling_z, d.z, 5);
+  const Vec3 q = t * d;
+  const auto in = [](Real a, Real lo, Real hi) { return a >= lo && a <= hi; };
+  const auto window = [&](Real a, Real z, Real a0, Real a1) {  // a pane of four with a frame
+    if (!in(a, a0, a1) || !in(z, 0.2, 2.6)) return Real(-1);
+    const Real mid_a = (a0 + a1) / 2, mid_z = 1.4;
+    if (std::abs(a - mid_a) < 0.06 || std::abs(z - mid_z) < 0.06) return Real(0.15);   // mullions
+    if (a - a0 < 0.1 || a1 - a < 0.1 || z - 0.2 < 0.1 || 2.6 - z < 0.1) return Real(0.2);  // frame
+    return Real(1.0);  // daylight
+  };
+  switch (face) {
+    case 4: {  // floor: tiles of one unit
+      const int tile = static_cast<int>(std::floor(q.x)) + static_cast<int>(std::floor(q.y));
+      return (tile % 2 == 0) ? 0.42 : 0.22;
+    }
+    case 5: {  // ceiling with four lamps
+      for (Real lx : {-2.5, 2.5})
+        for (Real ly : {-2.5, 2.5})
+          if (std::hypot(q.x - lx, q.y - ly) < 0.6) return 1.0;
+      return 0.62;
+    }
+    default: {
+      const Real a = face <= 1 ? q.y : q.x, z = q.z;  // along the wall, and height
+      if (z < floor_z + 0.25) return 0.12;             // skirting board
+      Real w = -1;
+      if (face == 3) w = std::max(window(a, z, -4.5, -1.5), window(a, z, 1.5, 4.5));  // behind the camera
+      if (face == 0) w = window(a, z, -1.5, 1.5);
+      if (w >= 0) return w;
+      if (face == 1 && in(a, -1.0, 0.6) && in(z, floor_z, 1.9)) return 0.08;  // a door
+      if (face == 2 && in(a, -1.8, 1.8) && in(z, 0.3, 2.4)) {                  // a picture
+        return (in(a, -1.6, 1.6) && in(z, 0.5, 2.2)) ? 0.35 + 0.25 * std::sin(3 * a) * std::cos(2 * z) : 0.05;
+      }
+      return 0.55;
+    }
+  }
+}
+
+}  // namespace
+
+Texture room_environment(int width, int height) {
+  std::vector<float> texels(static_cast<std::size_t>(width) * height);
+  constexpr int n = 4;
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      Real sum = 0;
+      for (int b = 0; b < n; ++b)
+        for (int a = 0; a < n; ++a) {
+          const Real azimuth = ((i + (a + 0.5) / n) / width) * 2 * std::numbers::pi - std::numbers::pi;
+          const Real polar = ((j + (b + 0.5) / n) / height) * std::numbers::pi;
+          sum += room_radiance(Vec3(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar)));
+        }
+      texels[static_cast<std::size_t>(j) * width + i] = static_cast<float>(sum / (n * n));
+    }
+  return Texture(width, height, std::move(texels), WrapMode::repeat, WrapMode::clamp);
 }
 
 std::vector<std::uint8_t> texture_bytes(const Texture& texture) {

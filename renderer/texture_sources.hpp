@@ -49,6 +49,11 @@ Texture reduce_picture(const GreyPicture& picture, int size = 256);
 Texture checker_pattern(int size = 256, int squares = 32);
 Texture zone_plate_pattern(int size = 256);
 
+// Figures 8 and 10: a latitude-longitude map (environment.hpp's convention) of a room seen from
+// the middle of the teapot: a tiled floor, walls with windows, a door and a picture, a ceiling
+// with four lamps; 4x4 samples per texel.
+Texture room_environment(int width = 512, int height = 256);
+
 // 8-bit grey levels of a texture (for writing it as a picture).
 std::vector<std::uint8_t> texture_bytes(const Texture& texture);
 

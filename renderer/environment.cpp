@@ -1,0 +1,44 @@
+#include "renderer/environment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "renderer/texture_footprint.hpp"
+
+namespace fb76 {
+
+Vec2 Environment::latlong(const Vec3& d) {
+  const Real azimuth = std::atan2(d.y, d.x);                       // (-pi, pi]
+  const Real polar = std::acos(std::clamp(d.z / glm::length(d), Real(-1), Real(1)));  // [0, pi]
+  return {(azimuth + std::numbers::pi) / (2 * std::numbers::pi), polar / std::numbers::pi};
+}
+
+Vec3 Environment::seen_direction(const Vec3& p, const Vec3& r) const {
+  if (model == EnvironmentModel::infinite_sphere) return r;
+  // The far intersection of p + k r (k > 0) with the sphere; from inside there is exactly one.
+  const Vec3 o = p - centre;
+  const Real b = glm::dot(o, r), c = glm::dot(o, o) - radius * radius;
+  const Real disc = b * b - c;
+  if (disc < 0) return r;  // outside and missing the sphere: as if infinitely far
+  const Real k = -b + std::sqrt(disc);
+  return k > 0 ? o + k * r : r;
+}
+
+Real Environment::sample(const Vec3& centre_direction, const std::array<Vec3, 4>& corners,
+                         const std::array<Vec2, 4>& corner_xy, FilterStats& stats) const {
+  const Vec2 c = latlong(centre_direction);
+  // Each corner's azimuth relative to the centre's, from the angle between their horizontal
+  // parts: continuous across the map's seam at -X.
+  const Vec2 ch(centre_direction.x, centre_direction.y);
+  std::array<Vec2, 4> corner_st;
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 h(corners[k].x, corners[k].y);
+    const Real turn = std::atan2(ch.x * h.y - ch.y * h.x, glm::dot(ch, h));
+    corner_st[k] = Vec2(c.x + turn / (2 * std::numbers::pi), latlong(corners[k]).y);
+  }
+  const Footprint f = footprint_from_corners(c, corner_xy, corner_st);
+  return std::clamp(filter_texture(*map, f, filter, stats), Real(0), Real(1));
+}
+
+}  // namespace fb76

@@ -15,38 +15,67 @@ namespace fb76 {
 namespace {
 
 struct Figure {
-  const char* name;   // output file stem
-  const char* scene;  // in fixtures/scenes/
+  const char* name;     // output file stem
+  const char* scene;    // in fixtures/scenes/
+  const char* second;   // a second orientation shown beside the first (figure 9), or nullptr
   const char* caption;
 };
 
 // The paper's figures in its order (Blinn & Newell 1976); the plain teapot first.
 constexpr Figure kFigures[] = {
-    {"teapot", "teapot.toml", "The plain teapot (diffuse shading)"},
-    {"fig2", "fig2-grid.toml", "Fig. 2. Simple gridwork texture pattern"},
-    {"fig3", "fig3-sketch.toml", "Fig. 3. Hand sketched texture pattern"},
-    {"fig4", "fig4-photo.toml", "Fig. 4. Photographic texture pattern"},
-    {"fig5", "fig5-anamorphic.toml", "Fig. 5. Anamorphic image"},
-    {"fig6", "fig6-fourier.toml", "Fig. 6. Fourier synthesis of texture"},
+    {"teapot", "teapot.toml", nullptr, "The plain teapot (diffuse shading)"},
+    {"fig2", "fig2-grid.toml", nullptr, "Fig. 2. Simple gridwork texture pattern"},
+    {"fig3", "fig3-sketch.toml", nullptr, "Fig. 3. Hand sketched texture pattern"},
+    {"fig4", "fig4-photo.toml", nullptr, "Fig. 4. Photographic texture pattern"},
+    {"fig5", "fig5-anamorphic.toml", nullptr, "Fig. 5. Anamorphic image"},
+    {"fig6", "fig6-fourier.toml", nullptr, "Fig. 6. Fourier synthesis of texture"},
+    {"fig7", "fig7-highlights.toml", nullptr, "Fig. 7. Plain teapot with highlights"},
+    {"fig8", "fig8-reflection.toml", nullptr, "Fig. 8. Computer generated reflections"},
+    {"fig9", "fig9a-textured-highlights.toml", "fig9b-textured-highlights.toml",
+     "Fig. 9. Textured object with highlights, two orientations"},
+    {"fig10", "fig10-glazed.toml", nullptr, "Fig. 10. Highly glazed patterned teapot"},
 };
 
-// The pattern (scaled up by whole texels to the picture's height) left, the picture right.
-void write_pair(const std::filesystem::path& path, const Texture& pattern, const Film& film) {
-  const int h = film.height, scale = std::max(1, h / pattern.height()), w = pattern.width() * scale + film.width;
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * h, 0);
-  const auto pattern_bytes = texture_bytes(pattern);
-  const auto picture = film.display_bytes();
-  const int top = (h - pattern.height() * scale) / 2;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < pattern.width() * scale; ++x) {
-      const int ty = (y - top) / scale;
-      if (y >= top && ty < pattern.height())
-        pixels[static_cast<std::size_t>(y) * w + x] = pattern_bytes[static_cast<std::size_t>(ty) * pattern.width() + x / scale];
-    }
-    for (int x = 0; x < film.width; ++x)
-      pixels[static_cast<std::size_t>(y) * w + pattern.width() * scale + x] = picture[film.index(x, y)];
+// Grey pictures placed side by side, each centred in a slot as tall as the tallest.
+struct Strip {
+  int height = 512;
+  int width = 0;
+  std::vector<std::vector<std::uint8_t>> pixels;  // per picture
+  std::vector<std::pair<int, int>> sizes;
+  void add(std::vector<std::uint8_t> p, int w, int h) {
+    pixels.push_back(std::move(p)), sizes.push_back({w, h}), width += w;
   }
-  export_png8(path, w, h, 1, pixels);
+  void write(const std::filesystem::path& path) const {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * height, 0);
+    int x0 = 0;
+    for (std::size_t k = 0; k < pixels.size(); ++k) {
+      const auto [w, h] = sizes[k];
+      const int y0 = (height - h) / 2;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          out[static_cast<std::size_t>(y0 + y) * width + x0 + x] = pixels[k][static_cast<std::size_t>(y) * w + x];
+      x0 += w;
+    }
+    export_png8(path, width, height, 1, out);
+  }
+};
+
+// A pattern or an environment map, enlarged by whole texels to fit 512x512.
+void add_map(Strip& strip, const Texture& map) {
+  const int scale = std::max(1, std::min(512 / map.width(), 512 / map.height()));
+  const auto bytes = texture_bytes(map);
+  std::vector<std::uint8_t> big(static_cast<std::size_t>(map.width()) * scale * map.height() * scale);
+  for (int y = 0; y < map.height() * scale; ++y)
+    for (int x = 0; x < map.width() * scale; ++x)
+      big[static_cast<std::size_t>(y) * map.width() * scale + x] = bytes[static_cast<std::size_t>(y / scale) * map.width() + x / scale];
+  strip.add(std::move(big), map.width() * scale, map.height() * scale);
+}
+
+JobResult render(const std::filesystem::path& scene_file, Scene& scene) {
+  scene = read_scene(scene_file);
+  for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
+  Memory memory;
+  return run_job(scene, BandLayout::utah(), memory);
 }
 
 void run_figures(const std::string& out, const std::string& fixtures) {
@@ -54,17 +83,28 @@ void run_figures(const std::string& out, const std::string& fixtures) {
   int number = 0;
   for (const Figure& f : kFigures) {
     ++number;
-    const Scene scene = read_scene(std::filesystem::path(fixtures) / "scenes" / f.scene);
-    for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
-    Memory memory;
-    const JobResult job = run_job(scene, BandLayout::utah(), memory);
+    Scene scene;
+    const JobResult job = render(std::filesystem::path(fixtures) / "scenes" / f.scene, scene);
     const auto picture = std::filesystem::path(out) / (std::string(f.name) + ".png");
     export_picture(job.film, job.depth, picture);
     std::cout << "[" << number << "/" << std::size(kFigures) << "] " << f.caption << ": " << picture.string();
+    // As the paper shows them: the pattern (or the environment) left, the object right.
+    Strip strip;
     if (const SurfaceTexture* t = scene.objects[0].texture.get()) {
-      const auto pair = std::filesystem::path(out) / (std::string(f.name) + "-with-pattern.png");
-      write_pair(pair, t->texture(), job.film);
-      std::cout << ", " << pair.string();
+      add_map(strip, t->texture());
+    } else if (scene.environment && scene.objects[0].reflectivity > 0) {
+      add_map(strip, *scene.environment->map);
+    }
+    strip.add(job.film.display_bytes(), job.film.width, job.film.height);
+    if (f.second) {
+      Scene other;
+      const JobResult second = render(std::filesystem::path(fixtures) / "scenes" / f.second, other);
+      strip.add(second.film.display_bytes(), second.film.width, second.film.height);
+    }
+    if (strip.pixels.size() > 1) {
+      const auto shown = std::filesystem::path(out) / (std::string(f.name) + "-as-printed.png");
+      strip.write(shown);
+      std::cout << ", " << shown.string();
     }
     std::cout << " (" << static_cast<int>(job.stats.wall_seconds * 1000) << " ms)\n";
   }
@@ -75,7 +115,7 @@ void run_figures(const std::string& out, const std::string& fixtures) {
 void add_figures_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("out/figures");
   auto fixtures = std::make_shared<std::string>("fixtures");
-  CLI::App* cmd = app.add_subcommand("figures", "Render the paper's figures (so far: the plain teapot and figures 2-6)");
+  CLI::App* cmd = app.add_subcommand("figures", "Render the paper's figures 2-10 and the plain teapot");
   cmd->add_option("--out", *out, "Folder for the pictures")->capture_default_str();
   cmd->add_option("--fixtures", *fixtures, "The fixtures folder (scenes, patches, patterns)")
       ->check(CLI::ExistingDirectory)

@@ -1,5 +1,6 @@
-// `fb76 figures [--out DIR]`: renders the paper's figures that fb76 reproduces so far, each
-// through the Utah band layout, with its pattern beside it as the paper shows them.
+// `fb76 figures [--out DIR]`: renders the paper's figures 2-10 (and the plain teapot), each
+// through the Utah band layout, and each also as the paper prints it: its pattern or its
+// environment beside it, or its two orientations.
 #pragma once
 
 #include <CLI/CLI.hpp>

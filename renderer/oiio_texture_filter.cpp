@@ -29,7 +29,9 @@ OiioTextureFilter::OiioTextureFilter(const Texture& texture, FilterKind kind) : 
   config.attribute("maketx:filtername", "box");
   if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, image, system_->path.string(), config))
     throw std::runtime_error("OpenImageIO could not make a MIP-mapped texture: " + OIIO::geterror());
-  system_->ts = OIIO::TextureSystem::create(false);
+  // The process-wide shared TextureSystem: OpenImageIO 2.4's destroy() of a private one deletes
+  // it with a mismatched size (AddressSanitizer's new-delete-type-mismatch), a bug of its own.
+  system_->ts = OIIO::TextureSystem::create(true);
   system_->file = OIIO::ustring(system_->path.string());
   OIIO::TextureOpt& o = system_->options;
   o.mipmode = kind == FilterKind::oiio_aniso ? OIIO::TextureOpt::MipModeAniso : OIIO::TextureOpt::MipModeTrilinear;
@@ -39,7 +41,7 @@ OiioTextureFilter::OiioTextureFilter(const Texture& texture, FilterKind kind) : 
 }
 
 OiioTextureFilter::~OiioTextureFilter() {
-  if (system_->ts) OIIO::TextureSystem::destroy(system_->ts);
+  if (system_->ts) system_->ts->invalidate(system_->file);  // forget the file; the system stays
   std::error_code ec;
   std::filesystem::remove(system_->path, ec);
 }

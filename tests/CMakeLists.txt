@@ -18,6 +18,7 @@ add_executable(fb76_tests
   renderer/anamorph_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
   renderer/subdivision_test.cpp

@@ -84,10 +84,10 @@ TEST(FixturePatterns, AreWhatTheGeneratorsMake) {
   // The committed pictures are the generators' output (8-bit): regenerate with fb76 generate.
   const std::pair<const char*, Texture> made[] = {{"grid", grid_pattern()}, {"sketch", sketch_pattern()},
                                                   {"fourier", fourier_pattern()}, {"checker", checker_pattern()},
-                                                  {"zoneplate", zone_plate_pattern()}};
+                                                  {"zoneplate", zone_plate_pattern()}, {"room", room_environment()}};
   for (const auto& [name, texture] : made) {
     const GreyPicture p = read_grey_picture(test::fixture(std::string("textures/") + name + ".png"));
-    ASSERT_EQ(p.width, 256) << name;
+    ASSERT_EQ(p.width, texture.width()) << name;
     const auto bytes = texture_bytes(texture);
     for (std::size_t k = 0; k < bytes.size(); ++k)
       ASSERT_EQ(std::lround(p.pixels[k] * 255), bytes[k]) << name << " texel " << k;

@@ -1,6 +1,7 @@
 #include "renderer/render_stats.hpp"
 
 #include <iomanip>
+#include <string>
 
 namespace fb76 {
 
@@ -19,18 +20,17 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
   line("clipped fragments", s.subdivision.clipped);
   line("fragments", s.fragments);
   line("depth-test failures", s.depth_test_failures);
-  if (s.texture.lookups > 0) {
-    line("texture lookups", s.texture.lookups);
-    line("texels per lookup (mean)", static_cast<double>(s.texture.taps) / static_cast<double>(s.texture.lookups));
-    line("texels per lookup (max)", s.texture.max_taps);
-    line("footprints strided", s.texture.strided);
-    line("footprints magnified", s.texture.magnified);
-    line("footprints degenerate", s.texture.degenerate);
-  }
-  if (s.environment.lookups > 0) {
-    line("environment lookups", s.environment.lookups);
-    line("env texels per lookup", static_cast<double>(s.environment.taps) / static_cast<double>(s.environment.lookups));
-  }
+  const auto filtering = [&line](const std::string& what, const FilterStats& f) {
+    if (f.lookups == 0) return;
+    line((what + " lookups").c_str(), f.lookups);
+    line((what + " texels (mean)").c_str(), static_cast<double>(f.taps) / static_cast<double>(f.lookups));
+    line((what + " texels (max)").c_str(), f.max_taps);
+    line((what + " strided").c_str(), f.strided);
+    line((what + " magnified").c_str(), f.magnified);
+    line((what + " degenerate").c_str(), f.degenerate);
+  };
+  filtering("texture", s.texture);
+  filtering("environment", s.environment);
   line("renderer word reads", s.renderer_words.word_reads);
   line("renderer word writes", s.renderer_words.word_writes);
   line("machine word reads", s.machine_words.word_reads);

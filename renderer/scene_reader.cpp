@@ -141,6 +141,15 @@ Light read_light(const std::filesystem::path& file, const toml::table& t) {
   return light;
 }
 
+// The picture a table's 'file' names; a file that cannot be read is an error at that line.
+GreyPicture read_picture(const TableReader& r, const std::filesystem::path& path, const char* what) {
+  try {
+    return read_grey_picture(path);
+  } catch (const FileError& e) {
+    r.fail_at("file", std::string(what) + " " + e.what());
+  }
+}
+
 Environment read_environment(const std::filesystem::path& file, const toml::table& t, Scene& scene) {
   TableReader r(file, t, "[environment]", {"file", "model", "view", "filter", "centre", "radius"});
   if (!r.has("file"))
@@ -161,12 +170,7 @@ Environment read_environment(const std::filesystem::path& file, const toml::tabl
   env.centre = r.vector("centre", env.centre);
   env.radius = r.number("radius", env.radius, 1e-9, 1e30);
   const std::filesystem::path map_file = file.parent_path() / r.string("file", "");
-  GreyPicture picture;
-  try {
-    picture = read_grey_picture(map_file);
-  } catch (const FileError& e) {
-    r.fail_at("file", std::string("environment ") + e.what());
-  }
+  GreyPicture picture = read_picture(r, map_file, "environment");
   if (picture.width != 2 * picture.height)
     scene.warnings.push_back(file.string() + ":" + std::to_string(t.get("file")->source().begin.line) +
                              ": warning: the environment map " + map_file.string() + " is " +
@@ -219,12 +223,7 @@ std::shared_ptr<const SurfaceTexture> read_texture(const std::filesystem::path& 
   const auto filter = filter_named(filter_text);
   if (!filter) r.fail_at("filter", "unknown filter '" + filter_text + "': expected one of " + kFilterNames);
   const std::filesystem::path picture_file = file.parent_path() / r.string("file", "");
-  GreyPicture picture;
-  try {
-    picture = read_grey_picture(picture_file);
-  } catch (const FileError& e) {
-    r.fail_at("file", std::string("texture ") + e.what());
-  }
+  GreyPicture picture = read_picture(r, picture_file, "texture");
   Texture texture(picture.width, picture.height, std::move(picture.pixels),
                   wrap == "repeat" ? WrapMode::repeat : WrapMode::clamp);
   return std::make_shared<const SurfaceTexture>(std::move(texture), *filter, picture_file);

@@ -60,10 +60,10 @@ TEST_F(SceneErrors, UnknownKeysNameTheLineAndTheValidKeys) {
             "3: unknown key 'fvo' in [camera]: expected one of eye, far, fov, height, look_at, near, "
             "projection, up");
   EXPECT_EQ(error_of(camera + object + "colour = 1\n"),
-            "5: unknown key 'colour' in [[object]] number 1: expected one of patches, rotate, scale, "
-            "shade, texture, translate");
+            "5: unknown key 'colour' in [[object]] number 1: expected one of exponent, glossiness, "
+            "patches, reflectivity, rotate, scale, shade, texture, translate");
   EXPECT_EQ(error_of(camera + object + "[lights]\n"),
-            "5: unknown key 'lights' in the scene: expected one of camera, light, object");
+            "5: unknown key 'lights' in the scene: expected one of camera, environment, light, object");
 }
 
 TEST_F(SceneErrors, WrongTypesAndRangesNameTheLine) {

@@ -2,7 +2,7 @@
 # The one set-up script of fb76. Each verb installs what is missing (Debian packages), then
 # configures and builds what is out of date, then does its job:
 #
-#   ./fb76.sh figures [DIR]    render every paper figure that exists so far into DIR
+#   ./fb76.sh figures [DIR]    render the paper's figures 2-10 and the plain teapot into DIR
 #                              (default: out/figures) and say where they are
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
 #                              debug, asan (AddressSanitizer + UndefinedBehaviorSanitizer) or

@@ -102,7 +102,7 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   return sum / weights;
 }
 
-// Footprints are clamped to a texture's worth of texels per pixel before the sum: beyond that
+// Footprints are clamped to four textures' worth of texels per pixel before the sum: beyond that
 // every pixel sees the whole texture anyway, and the numbers stay finite.
 TexelMap texel_map(const Texture& t, const Footprint& f) {
   const Real w = t.width(), h = t.height(), cap = 4 * std::max(w, h);

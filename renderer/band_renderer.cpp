@@ -1,5 +1,9 @@
 #include "renderer/band_renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/texture_footprint.hpp"
@@ -78,6 +82,70 @@ class FragmentStore {
   const RenderHooks& hooks_;
 };
 
+// Catmull's coverage-fraction averaging (Catmull 1974, as Blinn & Newell describe it): every
+// patch fragment (leaf) adds its intensity, with the pattern sampled at its middle, to the
+// pixel its middle falls in, in proportion to the area it covers: I = (I c + i a) / (c + a),
+// c = c + a. The covered fraction c is the extra word per pixel that method needed; it is kept
+// here, in host memory, outside the 256 KiB frame buffer. The intensity itself is averaged in
+// the frame buffer's intensity word, through the bus. A leaf clearly nearer than the depth
+// held starts the pixel anew; one within kSameSurface codes of it is the same surface.
+class CatmullStore {
+ public:
+  static constexpr int kSameSurface = 655;  // 1 % of the depth range
+
+  CatmullStore(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory, RenderStats& stats)
+      : scene_(scene), layout_(layout), first_line_(layout.band_first_line(band)), memory_(memory), stats_(stats),
+        coverage_(layout.plane_words(), 0.0f) {}
+
+  void store(const ScreenPatchEntry& patch, const Leaf& leaf) {
+    ++stats_.fragments;
+    const int line = leaf.y - first_line_;
+    const ByteAddress depth_at = layout_.depth_address(leaf.x, line), intensity_at = layout_.intensity_address(leaf.x, line);
+    const std::size_t pixel = static_cast<std::size_t>(line) * layout_.width() + leaf.x;
+    const int depth = scene_.depth.encode(leaf.eye_depth).bits();
+    const int held = memory_.read_word(depth_at);
+    ++stats_.renderer_words.word_reads;
+    if (depth > held + kSameSurface) {
+      ++stats_.depth_test_failures;
+      return;
+    }
+    const bool nearer = depth + kSameSurface < held;
+    if (nearer) coverage_[pixel] = 0;
+    Real average = 0;
+    if (coverage_[pixel] > 0) {
+      average = IntensityWord::from_bits(memory_.read_word(intensity_at)).to_real();
+      ++stats_.renderer_words.word_reads;
+    }
+    const Real a = std::max(leaf.area, Real(1e-12)), c = coverage_[pixel];
+    average = (average * c + shade(patch, leaf) * a) / (c + a);
+    coverage_[pixel] = static_cast<float>(c + a);
+    memory_.write_word(depth_at, static_cast<std::uint16_t>(std::min(depth, held)));
+    memory_.write_word(intensity_at, IntensityWord::from_real(average).bits());
+    stats_.renderer_words.word_writes += 2;
+  }
+
+ private:
+  // The lighting model at the leaf's middle, with the pattern point-sampled there.
+  Real shade(const ScreenPatchEntry& patch, const Leaf& leaf) const {
+    const SurfacePoint sp = patch.world->evaluate(leaf.u, leaf.v);
+    SurfaceSample s;
+    s.v = scene_.projection.to_viewer(sp.position);
+    const Vec3 n = patch.world->normal(leaf.u, leaf.v);
+    s.n = glm::dot(n, s.v) < 0 ? -n : n;
+    const Texture& t = patch.object->texture->texture();
+    s.pattern = t.texel(static_cast<int>(std::floor(leaf.u * t.width())), static_cast<int>(std::floor(leaf.v * t.height())));
+    ++stats_.texture.lookups, ++stats_.texture.taps;
+    return intensity(scene_.scene.light, *patch.object, s);
+  }
+
+  const ScreenScene& scene_;
+  const BandLayout& layout_;
+  int first_line_;
+  Memory& memory_;
+  RenderStats& stats_;
+  std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer
+};
+
 }  // namespace
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, Memory& memory,
@@ -86,6 +154,7 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, M
   const PixelWindow window{0, layout.width(), y0, y1};
   const DepthClip clip = scene.clip();
   FragmentStore store(scene, layout, band, memory, stats, hooks);
+  CatmullStore catmull(scene, layout, band, memory, stats);
 
   for (std::size_t index = 0; index < scene.patches.size(); ++index) {
     const ScreenPatchEntry& patch = scene.patches[index];
@@ -96,8 +165,13 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, M
     }
     ++stats.patches;
     if (hooks.before_patch) hooks.before_patch(index);
-    subdivide(patch.screen, window, clip, stats.subdivision,
-              [&](const Fragment& f) { store.store(index, f); });
+    const SurfaceTexture* texture = patch.object->texture.get();
+    if (texture && texture->filter() == FilterKind::catmull) {
+      subdivide_into_leaves(patch.screen, window, clip, stats.subdivision,
+                            [&](const Leaf& leaf) { catmull.store(patch, leaf); });
+    } else {
+      subdivide(patch.screen, window, clip, stats.subdivision, [&](const Fragment& f) { store.store(index, f); });
+    }
   }
 }
 

@@ -201,8 +201,8 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
 class Subdivider {
  public:
   Subdivider(const PixelWindow& window, const DepthClip& clip, SubdivisionCounts& counts,
-             const FragmentSink& emit)
-      : window_(window), clip_(clip), counts_(counts), emit_(emit), stack_(kStackSize) {}
+             const FragmentSink& emit, const LeafSink* leaves = nullptr)
+      : window_(window), clip_(clip), counts_(counts), emit_(emit), leaves_(leaves), stack_(kStackSize) {}
 
   // An explicit stack, never recursion. Each entry above the bottom is the second half of the
   // one below it, one level deeper, so at most 2 * kMaxLevel + 1 entries are ever in use; the
@@ -231,13 +231,18 @@ class Subdivider {
     }
     std::array<Vec2, 16> screen;
     const ScreenBounds b = project_bounds(piece.net, screen);
-    if (holds_no_centre(b) || outside_depth(piece.net)) {
+    // Catmull's leaves count by area, so a leaf between pixel centres still matters to them.
+    if ((leaves_ ? misses_window(b) : holds_no_centre(b)) || outside_depth(piece.net)) {
       ++counts_.culled;
       return false;
     }
     if (b.x_max - b.x_min < 1 && b.y_max - b.y_min < 1) {
       ++counts_.leaves;
-      cover_centres(piece, b, screen);
+      if (leaves_) {
+        emit_leaf(piece, screen);
+      } else {
+        cover_centres(piece, b, screen);
+      }
       return false;
     }
     return split_in_place(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v)
@@ -251,6 +256,10 @@ class Subdivider {
     const Real y_first = std::max<Real>(window_.y_begin, std::ceil(b.y_min - Real(0.5)));
     const Real y_last = std::min<Real>(window_.y_end - 1, std::floor(b.y_max - Real(0.5)));
     return x_first > x_last || y_first > y_last;
+  }
+
+  bool misses_window(const ScreenBounds& b) const {
+    return b.x_max < window_.x_begin || b.x_min > window_.x_end || b.y_max < window_.y_begin || b.y_min > window_.y_end;
   }
 
   bool outside_depth(const ScreenPatch& n) const {
@@ -324,6 +333,23 @@ class Subdivider {
                    {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}});
   }
 
+  void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {
+    const NetPoint middle = evaluate(piece.net, 0.5, 0.5);
+    if (!(middle.q.w > 0)) return;
+    const Vec2 c(middle.q.x / middle.q.w, middle.q.y / middle.q.w);
+    const int x = static_cast<int>(std::floor(c.x)), y = static_cast<int>(std::floor(c.y));
+    if (x < window_.x_begin || x >= window_.x_end || y < window_.y_begin || y >= window_.y_end) return;
+    if (middle.q.z < clip_.near || middle.q.z > clip_.far) {
+      ++counts_.clipped;
+      return;
+    }
+    // The corners in order round the leaf: (0, 0), (0, 1), (1, 1), (1, 0).
+    const Vec2 a = screen[0], b = screen[3], d = screen[15], e = screen[12];
+    const Real area = std::abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
+                               (e.x * a.y - a.x * e.y)) / 2;
+    (*leaves_)(Leaf{x, y, piece.u0 + piece.du / 2, piece.v0 + piece.dv / 2, middle.q.z, area});
+  }
+
   // The sign of the Jacobian at each corner of a rational patch is that of the cross product of
   // the control-polygon edges leaving it; differing signs (or a zero: a collapsed edge) mean the
   // image may fold inside the leaf.
@@ -343,6 +369,7 @@ class Subdivider {
   const DepthClip& clip_;
   SubdivisionCounts& counts_;
   const FragmentSink& emit_;
+  const LeafSink* leaves_;
   std::vector<Piece> stack_;
   std::size_t top_ = 0;
 };
@@ -352,6 +379,12 @@ class Subdivider {
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit) {
   Subdivider(window, clip, counts, emit).run(patch);
+}
+
+void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+                           SubdivisionCounts& counts, const LeafSink& emit) {
+  const FragmentSink none;
+  Subdivider(window, clip, counts, none, &emit).run(patch);
 }
 
 }  // namespace fb76

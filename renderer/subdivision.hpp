@@ -66,4 +66,19 @@ using FragmentSink = std::function<void(const Fragment&)>;
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit);
 
+// A leaf as Catmull's 1974 texture averaging used it: a patch fragment about a pixel in size,
+// sampled at its middle, weighted by the area it covers.
+struct Leaf {
+  int x, y;        // the pixel its middle falls in
+  Real u, v;       // the patch parameters of its middle
+  Real eye_depth;  // of its middle
+  Real area;       // on screen, in pixels (the quadrilateral of its four corners)
+};
+using LeafSink = std::function<void(const Leaf&)>;
+
+// The same subdivision, handing over every leaf whose middle falls in the window and the depth
+// range, instead of the pixel centres the leaves cover.
+void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+                           SubdivisionCounts& counts, const LeafSink& emit);
+
 }  // namespace fb76

@@ -17,7 +17,8 @@ namespace fb76 {
 enum class FilterKind {
   pyramid,         // Blinn & Newell's distorted square pyramid (the default)
   point,           // the texel under the pixel centre
-  catmull,         // Catmull's coverage-fraction average: a box over the pixel
+  catmull,         // Catmull's coverage-fraction averaging (by leaves, band_renderer.cpp); as a filter
+                   // of position here, its continuous counterpart: a box over the pixel
   oiio_trilinear,  // OpenImageIO's TextureSystem on a MIP-mapped copy, trilinear
   oiio_aniso,      // ... its anisotropic (elliptical, EWA-style) lookup
 };

@@ -109,7 +109,9 @@ class TextureAliasing : public ::testing::TestWithParam<const char*> {
 
   // The filter's output sampled at twice the pixel density over a 128x128-pixel window of the
   // grazing part of the picture; the share of its AC energy at frequencies above 1/2 cycle
-  // per pixel (which sampling at the pixels would fold down as aliases).
+  // per pixel (which sampling at the pixels would fold down as aliases). Catmull's averaging is
+  // defined by each render's leaves, not as a function of position; its continuous counterpart,
+  // the box over the pixel, stands in for it here.
   double alias_energy(const SurfaceTexture& texture) const {
     constexpr int n = 256;
     fftw_complex* data = fftw_alloc_complex(n * n);
@@ -161,6 +163,8 @@ TEST_P(TextureAliasing, PyramidBeatsPointSamplingTwiceOverAndCatmullsAveraging) 
   EXPECT_GT(m[FilterKind::pyramid].pixels, 30000);
   EXPECT_LE(2 * m[FilterKind::pyramid].rms, m[FilterKind::point].rms);
   EXPECT_LE(m[FilterKind::pyramid].rms, m[FilterKind::catmull].rms);
+  // "much better than point sampling but not optimal" (the paper on Catmull's averaging)
+  EXPECT_LT(m[FilterKind::catmull].rms, m[FilterKind::point].rms);
   EXPECT_LT(m[FilterKind::pyramid].alias_energy, m[FilterKind::point].alias_energy);
 }
 

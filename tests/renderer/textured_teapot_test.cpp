@@ -86,6 +86,29 @@ TEST(TexturedTeapot, GridLinesMeetAcrossPatchBoundaries) {
   EXPECT_GT(dark, near_edge * 0.97) << dark << " of " << near_edge;
 }
 
+// Catmull's averaging: the leaves of a flat square with a constant pattern average to exactly
+// that pattern's shade, the coverage word stays outside the frame buffer, and every bus cycle
+// is one the renderer counted.
+TEST(CatmullAveraging, AveragesLeavesByAreaThroughTheBus) {
+  Scene s = test::scene_of(test::pixel_camera(), {test::flat_patch(Vec3(100.3, 80.7, 0), Vec3(300, 0, 0), Vec3(0, 250, 0))});
+  s.light = Light{Vec3(0, 0, -1), 0};  // along the normal that faces this camera
+  s.objects[0].shade = 1;
+  s.objects[0].texture = std::make_shared<const SurfaceTexture>(
+      Texture(16, 16, std::vector<float>(256, 0.625f)), FilterKind::catmull);
+  Memory memory;
+  const JobResult job = run_job(s, BandLayout::utah(), memory);
+  int covered = 0;
+  for (std::size_t i = 0; i < job.film.depth.size(); ++i)
+    if (job.film.depth[i] != DepthWord::max_code) {
+      ++covered;
+      ASSERT_NEAR(IntensityWord::from_bits(job.film.intensity[i]).to_real(), 0.625, 1.0 / 65535);
+    }
+  EXPECT_NEAR(covered, 300 * 250, 2 * (300 + 250));  // the square's area, give or take its rim
+  EXPECT_EQ(memory.counters().word_reads, job.stats.total_words().word_reads);
+  EXPECT_EQ(memory.counters().word_writes, job.stats.total_words().word_writes);
+  EXPECT_GT(job.stats.subdivision.leaves, 300u * 250);  // more leaves than pixels: fragments under a pixel
+}
+
 class TextureErrors : public ::testing::Test {
  protected:
   TextureErrors() { std::filesystem::copy_file(test::fixture("newell-teapot.txt"), dir / "teapot.txt"); }

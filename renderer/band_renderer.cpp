@@ -132,10 +132,19 @@ class CatmullStore {
     s.v = scene_.projection.to_viewer(sp.position);
     const Vec3 n = patch.world->normal(leaf.u, leaf.v);
     s.n = glm::dot(n, s.v) < 0 ? -n : n;
-    const Texture& t = patch.object->texture->texture();
-    s.pattern = t.texel(static_cast<int>(std::floor(leaf.u * t.width())), static_cast<int>(std::floor(leaf.v * t.height())));
-    ++stats_.texture.lookups, ++stats_.texture.taps;
+    s.pattern = point_sample(patch.object->texture->texture(), Vec2(leaf.u, leaf.v), stats_.texture);
+    if (patch.object->reflectivity > 0 && scene_.scene.environment) {
+      const Environment& env = *scene_.scene.environment;
+      const Vec3 view = env.view == ReflectionView::paper ? -scene_.projection.forward() : s.v;
+      const Vec3 seen = env.seen_direction(sp.position, mirror_direction(glm::dot(n, view) < 0 ? -n : n, view));
+      s.reflected = point_sample(*env.map, Environment::latlong(seen), stats_.environment);
+    }
     return intensity(scene_.scene.light, *patch.object, s);
+  }
+
+  static Real point_sample(const Texture& t, Vec2 st, FilterStats& stats) {
+    ++stats.lookups, ++stats.taps;
+    return t.texel(static_cast<int>(std::floor(st.x * t.width())), static_cast<int>(std::floor(st.y * t.height())));
   }
 
   const ScreenScene& scene_;

@@ -23,7 +23,9 @@ struct StoredFragment {
   IntensityWord intensity;
 };
 
-// Ways to look over the renderer's shoulder (each may be empty).
+// Ways to look over the renderer's shoulder (each may be empty). after_store is called for the
+// fragments at pixel centres; objects whose texture uses Catmull's averaging are stored leaf by
+// leaf instead (CatmullStore) and are not reported.
 struct RenderHooks {
   std::function<void(const StoredFragment&)> after_store;  // after every store of a fragment
   std::function<void(std::size_t patch)> before_patch;     // before each patch is subdivided

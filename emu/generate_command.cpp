@@ -59,7 +59,7 @@ void run_generate(const GenerateOptions& o) {
 
 void add_generate_command(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();
-  CLI::App* cmd = app.add_subcommand("generate", "Make a texture pattern or the anamorphic patch of figures 2-6");
+  CLI::App* cmd = app.add_subcommand("generate", "Make a pattern, the room environment or the anamorphic patch of the figures");
   cmd->add_option("source", o->source,
                   "grid (fig. 2), sketch (fig. 3), photo (fig. 4, with --from), anamorph (fig. 5, a patch file), "
                   "fourier (fig. 6); room (the environment of figs. 8 and 10, 2*size x size); checker, zoneplate "

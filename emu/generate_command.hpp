@@ -1,5 +1,5 @@
-// `fb76 generate SOURCE -o OUT`: makes the texture patterns and the anamorphic patch of the
-// paper's figures 2-6 (kept in fixtures/; see fixtures/README.md for how each was made).
+// `fb76 generate SOURCE -o OUT`: makes the texture patterns, the room environment and the
+// anamorphic patch of the paper's figures (kept in fixtures/; fixtures/README.md says how).
 #pragma once
 
 #include <CLI/CLI.hpp>

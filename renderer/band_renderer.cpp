@@ -12,6 +12,9 @@ namespace fb76 {
 
 namespace {
 
+// Surfaces are two-sided: the normal turned towards the viewer.
+Vec3 towards(const Vec3& n, const Vec3& v) { return glm::dot(n, v) < 0 ? -n : n; }
+
 // The depth test and store of one fragment, in the order the 1976 code did them: read the
 // depth word, compare, and only if nearer shade and write both words. Ties keep what is there.
 class FragmentStore {
@@ -44,18 +47,16 @@ class FragmentStore {
  private:
   // What the lighting model needs at the fragment: normal, view vector, pattern, environment.
   SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f) const {
-    const SurfacePoint sp = patch.world->evaluate(f.u, f.v);
+    const BezierPatch::Frame at = patch.world->frame(f.u, f.v);
     SurfaceSample s;
-    s.v = scene_.projection.to_viewer(sp.position);
-    s.n = towards(patch.world->normal(f.u, f.v), s.v);
+    s.v = scene_.projection.to_viewer(at.position);
+    s.n = towards(at.normal, s.v);
     if (const SurfaceTexture* texture = patch.object->texture.get())
       s.pattern = texture->sample(footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv), stats_.texture);
     if (patch.object->reflectivity > 0 && scene_.scene.environment)
-      s.reflected = reflected(*scene_.scene.environment, patch, f, sp.position, s.n, s.v);
+      s.reflected = reflected(*scene_.scene.environment, patch, f, at.position, s.n, s.v);
     return s;
   }
-
-  static Vec3 towards(const Vec3& n, const Vec3& v) { return glm::dot(n, v) < 0 ? -n : n; }
 
   // The environment seen in the mirror direction at the centre and at the fragment's corners.
   Real reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f, const Vec3& p,
@@ -67,9 +68,8 @@ class FragmentStore {
     };
     std::array<Vec3, 4> corners;
     for (int k = 0; k < 4; ++k) {
-      const Vec2 uv = f.corner_uv[k];
-      const Vec3 q = patch.world->evaluate(uv.x, uv.y).position;
-      corners[k] = seen(q, patch.world->normal(uv.x, uv.y), scene_.projection.to_viewer(q));
+      const BezierPatch::Frame corner = patch.world->frame(f.corner_uv[k].x, f.corner_uv[k].y);
+      corners[k] = seen(corner.position, corner.normal, scene_.projection.to_viewer(corner.position));
     }
     return env.sample(seen(p, n, v), corners, f.corner_xy, stats_.environment);
   }
@@ -127,16 +127,15 @@ class CatmullStore {
  private:
   // The lighting model at the leaf's middle, with the pattern point-sampled there.
   Real shade(const ScreenPatchEntry& patch, const Leaf& leaf) const {
-    const SurfacePoint sp = patch.world->evaluate(leaf.u, leaf.v);
+    const BezierPatch::Frame at = patch.world->frame(leaf.u, leaf.v);
     SurfaceSample s;
-    s.v = scene_.projection.to_viewer(sp.position);
-    const Vec3 n = patch.world->normal(leaf.u, leaf.v);
-    s.n = glm::dot(n, s.v) < 0 ? -n : n;
+    s.v = scene_.projection.to_viewer(at.position);
+    s.n = towards(at.normal, s.v);
     s.pattern = point_sample(patch.object->texture->texture(), Vec2(leaf.u, leaf.v), stats_.texture);
     if (patch.object->reflectivity > 0 && scene_.scene.environment) {
       const Environment& env = *scene_.scene.environment;
       const Vec3 view = env.view == ReflectionView::paper ? -scene_.projection.forward() : s.v;
-      const Vec3 seen = env.seen_direction(sp.position, mirror_direction(glm::dot(n, view) < 0 ? -n : n, view));
+      const Vec3 seen = env.seen_direction(at.position, mirror_direction(towards(at.normal, view), view));
       s.reflected = point_sample(*env.map, Environment::latlong(seen), stats_.environment);
     }
     return intensity(scene_.scene.light, *patch.object, s);

@@ -24,20 +24,24 @@ SurfacePoint BezierPatch::evaluate(Real u, Real v) const {
   return sp;
 }
 
-Vec3 BezierPatch::normal(Real u, Real v) const {
+Vec3 BezierPatch::normal(Real u, Real v) const { return frame(u, v).normal; }
+
+BezierPatch::Frame BezierPatch::frame(Real u, Real v) const {
   // A step of 1e-7 in parameter moves the point by about 1e-7 of the patch size: far below a
   // pixel, far above rounding.
   constexpr Real kStep = 1e-7;
+  const SurfacePoint at = evaluate(u, v);
+  SurfacePoint sp = at;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    const SurfacePoint sp = evaluate(u, v);
     const Vec3 n = glm::cross(sp.dv, sp.du);
     const Real len = glm::length(n);
     const Real scale = glm::length(sp.du) * glm::length(sp.dv);
-    if (len > 1e-12 * scale && len > 0) return n / len;
+    if (len > 1e-12 * scale && len > 0) return {at.position, n / len};
     u += (u < 0.5 ? kStep : -kStep);
     v += (v < 0.5 ? kStep : -kStep);
+    sp = evaluate(u, v);
   }
-  return Vec3(0, 0, 0);  // the whole patch is degenerate: no direction is better than another
+  return {at.position, Vec3(0, 0, 0)};  // the whole patch is degenerate: no direction is better
 }
 
 }  // namespace fb76

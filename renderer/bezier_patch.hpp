@@ -30,6 +30,11 @@ struct BezierPatch {
   // (a collapsed edge: the lid apex, the bottom centre) the normal is that of a point a tiny step
   // towards the patch's centre, which is the limit of the normal as the point is approached.
   Vec3 normal(Real u, Real v) const;
+  // The point and its normal together, evaluating the patch once where it is not degenerate.
+  struct Frame {
+    Vec3 position, normal;
+  };
+  Frame frame(Real u, Real v) const;
 };
 
 }  // namespace fb76

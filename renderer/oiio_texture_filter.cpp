@@ -36,8 +36,9 @@ OiioTextureFilter::OiioTextureFilter(const Texture& texture, FilterKind kind) : 
   OIIO::TextureOpt& o = system_->options;
   o.mipmode = kind == FilterKind::oiio_aniso ? OIIO::TextureOpt::MipModeAniso : OIIO::TextureOpt::MipModeTrilinear;
   o.interpmode = OIIO::TextureOpt::InterpBilinear;
-  const auto wrap = texture.wrap() == WrapMode::repeat ? OIIO::TextureOpt::WrapPeriodic : OIIO::TextureOpt::WrapClamp;
-  o.swrap = o.twrap = wrap;
+  const auto wrap = [](WrapMode w) { return w == WrapMode::repeat ? OIIO::TextureOpt::WrapPeriodic : OIIO::TextureOpt::WrapClamp; };
+  o.swrap = wrap(texture.wrap_s());
+  o.twrap = wrap(texture.wrap_t());
 }
 
 OiioTextureFilter::~OiioTextureFilter() {

@@ -9,16 +9,6 @@
 
 namespace fb76 {
 
-SubdivisionCounts& SubdivisionCounts::operator+=(const SubdivisionCounts& o) {
-  splits += o.splits;
-  leaves += o.leaves;
-  culled += o.culled;
-  capped += o.capped;
-  newton_failures += o.newton_failures;
-  clipped += o.clipped;
-  return *this;
-}
-
 namespace {
 
 // A piece of the patch: its own net and the square of patch parameters it stands for.

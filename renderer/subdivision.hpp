@@ -53,8 +53,6 @@ struct SubdivisionCounts {
   std::uint64_t capped = 0;           // pieces dropped at the depth cap (kMaxLevel splits)
   std::uint64_t newton_failures = 0;  // centres near a leaf where Newton did not converge
   std::uint64_t clipped = 0;          // covered centres outside [near, far]
-
-  SubdivisionCounts& operator+=(const SubdivisionCounts& o);
 };
 
 // At most this many halvings in each parameter: 2^-24 of a patch is far below any pixel of a

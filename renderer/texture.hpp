@@ -22,7 +22,6 @@ class Texture {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  WrapMode wrap() const { return wrap_s_; }
   WrapMode wrap_s() const { return wrap_s_; }
   WrapMode wrap_t() const { return wrap_t_; }
   const std::vector<float>& texels() const { return texels_; }

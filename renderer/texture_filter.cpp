@@ -24,12 +24,6 @@ std::optional<FilterKind> filter_named(const std::string& name) {
   return std::nullopt;
 }
 
-FilterStats& FilterStats::operator+=(const FilterStats& o) {
-  lookups += o.lookups, taps += o.taps, max_taps = std::max(max_taps, o.max_taps);
-  strided += o.strided, magnified += o.magnified, degenerate += o.degenerate;
-  return *this;
-}
-
 namespace {
 
 // A weighting over screen offsets from the pixel centre: the pyramid of base 2x2 pixels,

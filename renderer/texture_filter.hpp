@@ -34,8 +34,6 @@ struct FilterStats {
   std::uint64_t strided = 0;    // footprints over kMaxTaps texels, summed on a coarser lattice
   std::uint64_t magnified = 0;  // footprints under a few texels, reconstructed bilinearly
   std::uint64_t degenerate = 0; // no footprint (edge-on fragment): bilinear at the centre
-
-  FilterStats& operator+=(const FilterStats& o);
 };
 
 // Above this many texels under a footprint's bounding box the sum takes every k-th texel in

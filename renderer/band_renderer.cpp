@@ -7,6 +7,7 @@
 #include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/texture_footprint.hpp"
+#include "renderer/work_bound.hpp"
 
 namespace fb76 {
 
@@ -108,10 +109,9 @@ class FragmentStore {
 // c = c + a. The covered fraction c is the extra word per pixel that method needed; it is kept
 // here, in host memory, outside the 256 KiB frame buffer. The intensity itself is averaged in
 // the frame buffer's intensity word, through the bus. A leaf clearly nearer than the depth
-// held starts the pixel anew; one within kSameSurface codes of it is the same surface.
+// held starts the pixel anew; one within same_surface() codes of it is the same surface.
 class CatmullStore {
  public:
-  static constexpr int kSameSurface = 655;  // 1 % of the depth range
 
   CatmullStore(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port, RenderStats& stats)
       : scene_(scene), width_(layout.width()), first_line_(layout.band_first_line(band)), port_(port), stats_(stats),
@@ -125,11 +125,12 @@ class CatmullStore {
     stats_.shading += kDepthWordOps;
     const int held = port_.read_depth(leaf.x, line);
     ++stats_.renderer_words.word_reads;
-    if (depth > held + kSameSurface) {
+    const int same = same_surface(leaf);
+    if (depth > held + same) {
       ++stats_.depth_test_failures;
       return;
     }
-    const bool nearer = depth + kSameSurface < held;
+    const bool nearer = depth + same < held;
     if (nearer) coverage_[pixel] = 0;
     Real average = 0;
     stats_.shading += ops::compares(1);
@@ -150,6 +151,17 @@ class CatmullStore {
   }
 
  private:
+  // How far in depth codes another leaf in the pixel may lie and still be taken for the same
+  // surface: what this leaf's own depth changes across it (it is under a pixel, so that is the
+  // surface's change across the pixel), twice over for the leaf beside it, and a code for the
+  // rounding. It follows the surface, not the depth range, so a wide range does not merge
+  // surfaces that lie apart (the spread in codes: a division, a doubling, the rounding).
+  int same_surface(const Leaf& leaf) const {
+    stats_.shading += FloatOps{.add = 2, .mul = 1, .div = 1};
+    const Real codes = 2 * leaf.depth_spread / scene_.depth.lsb();
+    return codes < 65535 ? static_cast<int>(std::ceil(codes)) + 1 : 65536;
+  }
+
   // The lighting model at the leaf's middle, with the pattern point-sampled there.
   Real shade(const ScreenPatchEntry& patch, const Leaf& leaf) const {
     const BezierPatch::Frame at = patch.world->frame(leaf.u, leaf.v, stats_.shading);
@@ -196,6 +208,7 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, F
   FragmentStore store(scene, layout, band, port, stats, hooks);
   CatmullStore catmull(scene, layout, band, port, stats);
 
+  const std::uint64_t pool = visit_pool(scene.width, scene.height);
   for (std::size_t index = 0; index < scene.patches.size(); ++index) {
     const ScreenPatchEntry& patch = scene.patches[index];
     // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
@@ -205,13 +218,17 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, F
     }
     ++stats.patches;
     if (hooks.before_patch) hooks.before_patch(index);
+    const std::uint64_t allowance = visit_allowance(pool, stats.visit_pool_used);
+    const std::uint64_t visits_before = stats.subdivision.visits;
     const SurfaceTexture* texture = patch.object->texture.get();
     if (texture && texture->filter() == FilterKind::catmull) {
-      subdivide_into_leaves(patch.screen, window, clip, stats.subdivision,
+      subdivide_into_leaves(patch.screen, window, clip, allowance, stats.subdivision,
                             [&](const Leaf& leaf) { catmull.store(patch, leaf); });
     } else {
-      subdivide(patch.screen, window, clip, stats.subdivision, [&](const Fragment& f) { store.store(index, f); });
+      subdivide(patch.screen, window, clip, allowance, stats.subdivision,
+                [&](const Fragment& f) { store.store(index, f); });
     }
+    stats.visit_pool_used += pool_drawn(stats.subdivision.visits - visits_before);
   }
 }
 

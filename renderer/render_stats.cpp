@@ -20,6 +20,7 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
   line("leaves (under a pixel)", s.subdivision.leaves);
   line("pieces culled", s.subdivision.culled);
   line("capped subdivisions", s.subdivision.capped);
+  line("pieces at the work bound", s.subdivision.bounded);
   line("newton failures", s.subdivision.newton_failures);
   line("clipped fragments", s.subdivision.clipped);
   line("fragments", s.fragments);

@@ -16,6 +16,7 @@ struct RenderStats {
   std::uint64_t patches = 0;         // patch x band pairs subdivided
   std::uint64_t patches_culled = 0;  // patch x band pairs whose screen bounds miss the band
   SubdivisionCounts subdivision;
+  std::uint64_t visit_pool_used = 0;     // visits beyond the patches' own (renderer/work_bound.hpp)
   std::uint64_t fragments = 0;           // covered pixel centres inside the depth range
   std::uint64_t depth_test_failures = 0; // fragments behind what the depth plane held
   std::uint64_t fragments_shaded = 0;    // stores (and Catmull leaves) that were shaded

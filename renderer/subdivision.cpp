@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
+#include "renderer/work_bound.hpp"
 
 namespace fb76 {
 
@@ -163,6 +166,12 @@ NetPoint evaluate(const ScreenPatch& n, Real s, Real t) {
 
 enum class Solve { inside, outside, failed };
 
+// A solution inside a leaf: its parameters in the leaf's square and its eye depth.
+struct Answer {
+  Vec2 st;
+  Real eye_depth;
+};
+
 bool in_unit_square(Real s, Real t, Real margin) {
   return s >= -margin && s <= 1 + margin && t >= -margin && t <= 1 + margin;
 }
@@ -170,8 +179,10 @@ bool in_unit_square(Real s, Real t, Real margin) {
 // Newton's method for screen(P(s, t)) = c on a leaf, from `start`. A leaf is under a pixel and
 // nearly affine, so this converges in two or three steps, and a first step that lands well
 // outside the leaf means the centre belongs to a neighbour. Near a fold of the image (a
-// silhouette, `folds`) neither holds: convergence slows to linear, so a point whose residual is
-// under kFoldResidual pixels is taken as the answer; what is left is counted as a failure.
+// silhouette, `folds`) convergence slows to linear, but kNewtonSteps halvings still reach
+// kConverged; a centre that Newton cannot bring within kConverged pixels is not covered (a point
+// a little short of it may lie just beyond the silhouette, where the surface does not reach).
+// What is left inside the leaf is counted as a failure.
 // Of each Newton iteration after the evaluation and W's sign: 1/W, the screen point, the residual
 // and its test; of a step: the two screen derivatives, the determinant and its test, then the
 // update and the tests of where it landed (four compares a square).
@@ -179,16 +190,28 @@ constexpr FloatOps kResidualOps{.add = 4, .mul = 2, .div = 1};
 constexpr FloatOps kDerivativeOps{.add = 6, .mul = 10};
 constexpr FloatOps kUpdateOps{.add = 4, .mul = 4, .div = 2};
 constexpr FloatOps kSquareTestOps = ops::compares(4);
+// The edge margins: two lengths (L1) of the screen derivatives and two divisions.
+constexpr FloatOps kEdgeMarginOps{.add = 4, .div = 2};
+
+constexpr Real kConverged = 1e-9;  // pixels
+
+// How far outside its parameter square a leaf still owns a solution: the parameter distance that
+// kConverged pixels make on screen along each axis (so that a centre on an edge shared with a
+// neighbour belongs to both, whatever the leaf's size), and never more than kMaxEdge.
+Vec2 edge_margin(const Vec2& ds, const Vec2& dt) {
+  constexpr Real kMaxEdge = 1e-6;
+  const auto margin = [](const Vec2& d) {
+    const Real speed = std::abs(d.x) + std::abs(d.y);  // pixels per unit of the parameter
+    return speed * kMaxEdge > kConverged ? kConverged / speed : kMaxEdge;
+  };
+  return Vec2(margin(ds), margin(dt));
+}
 
 Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t,
                    Real& eye_depth, SubdivisionCounts& counts) {
-  constexpr int kMaxSteps = 40;
-  constexpr Real kConverged = 1e-9;     // pixels
-  constexpr Real kFoldResidual = 1e-3;  // pixels
-  constexpr Real kEdge = 1e-9;          // a centre on a shared edge belongs to both leaves
-  Vec2 next = start, at = start;
+  Vec2 next = start, at = start, ds(1, 0), dt(0, 1);
   Real residual = std::numeric_limits<Real>::max(), depth = 0;
-  for (int step = 0; step < kMaxSteps; ++step) {
+  for (int step = 0; step < kNewtonSteps; ++step) {
     at = next;
     const NetPoint p = evaluate(n, at.x, at.y);
     ++counts.newton_iterations, ++counts.net_evaluations;
@@ -202,8 +225,8 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     depth = p.q.z;
     if (residual < kConverged) break;
     // d(X/W) = (dX - (X/W) dW) / W
-    const Vec2 ds((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
-    const Vec2 dt((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
+    ds = Vec2((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
+    dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     const Real det = ds.x * dt.y - ds.y * dt.x;
     counts.ops += kDerivativeOps;
     if (!(std::abs(det) > 0)) break;
@@ -214,12 +237,13 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     if (!folds && !in_unit_square(next.x, next.y, 0.5)) return Solve::outside;
   }
   counts.ops += ops::compares(1);
-  if (residual > kFoldResidual) {
+  if (!(residual < kConverged)) {
     counts.ops += kSquareTestOps;
     return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
   }
-  counts.ops += kSquareTestOps;
-  if (!in_unit_square(at.x, at.y, kEdge)) return Solve::outside;
+  const Vec2 margin = edge_margin(ds, dt);
+  counts.ops += kEdgeMarginOps + kSquareTestOps;
+  if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
   counts.ops += kSquareTestOps;  // the clamp into the square
   s = std::clamp(at.x, Real(0), Real(1));
   t = std::clamp(at.y, Real(0), Real(1));
@@ -236,29 +260,37 @@ constexpr FloatOps kMissesWindowOps = ops::compares(4);
 constexpr FloatOps kDepthRangeOps = ops::compares(34);
 constexpr FloatOps kLeafTestOps = ops::compares(4);
 // Of a leaf: its pixel range (as the window test), the fold test (four corners: two edge vectors,
-// their cross product, its sign), each answer's distance to those found before, the fragment's
-// clip test and parameters; a leaf by area: its middle, its pixel, clip test, area and middle's
-// parameters.
+// their cross product, its sign); of each answer, its clip test and the choice of the nearest;
+// the fragment's parameters. A leaf by area: its middle, its pixel, the clip test, its area, its
+// depth spread (16 points, two compares each, and the difference) and its middle's parameters.
 constexpr FloatOps kCentreRangeOps = ops::compares(8);
 constexpr FloatOps kMayFoldOps = 4 * FloatOps{.add = 7, .mul = 2};
-constexpr FloatOps kSameAnswerOps{.add = 4, .mul = 2, .sqrt = 1};
-constexpr FloatOps kEmitCentreOps{.add = 4, .mul = 2};
-constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 11, .div = 2};
+constexpr FloatOps kClipTestOps = ops::compares(2);
+constexpr FloatOps kEmitCentreOps{.add = 2, .mul = 2};
+constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 11, .div = 2} + ops::compares(32) +
+                                  FloatOps{.add = 1};
 
 class Subdivider {
  public:
   Subdivider(const PixelWindow& window, const DepthClip& clip, SubdivisionCounts& counts,
              const FragmentSink& emit, const LeafSink* leaves = nullptr)
-      : window_(window), clip_(clip), counts_(counts), emit_(emit), leaves_(leaves), stack_(kStackSize) {}
+      : window_(window), clip_(clip), counts_(counts), emit_(emit), leaves_(leaves),
+        stack_(std::make_unique_for_overwrite<Piece[]>(kStackSize)) {}
 
   // An explicit stack, never recursion. Each entry above the bottom is the second half of the
   // one below it, one level deeper, so at most 2 * kMaxLevel + 1 entries are ever in use; the
-  // pieces are split in place there and never copied.
-  void run(const ScreenPatch& patch) {
+  // pieces are split in place there and never copied. At the work bound, what is left on the
+  // stack is dropped: each entry stands for a piece not looked at.
+  void run(const ScreenPatch& patch, std::uint64_t max_visits) {
     stack_[0] = Piece{patch, 0, 0, 1, 1, 0, 0};
     top_ = 1;
-    while (top_ > 0)
+    for (std::uint64_t visits = 0; top_ > 0; ++visits) {
+      if (visits == max_visits) {
+        counts_.bounded += top_;
+        return;
+      }
       if (!visit(stack_[top_ - 1])) --top_;
+    }
   }
 
  private:
@@ -334,9 +366,7 @@ class Subdivider {
   }
 
   bool split_in_place(Piece& piece, Axis axis) {
-    // When the chosen axis is at the cap, try the other one; when both are, give up (counted).
-    if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel)
-      axis = axis == Axis::u ? Axis::v : Axis::u;
+    // The piece is longest along `axis`; at the cap there it cannot shrink (counted, dropped).
     if ((axis == Axis::u ? piece.level_u : piece.level_v) >= kMaxLevel) {
       ++counts_.capped;
       return false;
@@ -356,44 +386,42 @@ class Subdivider {
     if (x_first > x_last || y_first > y_last) return;
     // Where the image of the leaf may fold over itself (a silhouette runs through it), one
     // centre can have two preimages in the leaf, and Newton from the middle may find only the
-    // one outside: start from the four quarters as well and keep every distinct answer.
-    static constexpr std::array<Vec2, 5> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
-                                                    Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
+    // one outside: start from the four quarters as well, and of the answers inside the depth
+    // range keep the nearest (the one the eye sees; the other lies behind the fold).
+    static constexpr std::array<Vec2, kNewtonStarts> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
+                                                               Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
     const bool folds = may_fold(screen);
     counts_.ops += kMayFoldOps;
     const std::size_t starts = folds ? kStarts.size() : 1;
     for (int y = y_first; y <= y_last; ++y) {
       for (int x = x_first; x <= x_last; ++x) {
-        std::array<Vec2, kStarts.size()> found;
-        std::size_t found_count = 0;
-        bool failed = false;
+        std::optional<Answer> nearest;
+        bool failed = false, found = false;
         for (std::size_t k = 0; k < starts; ++k) {
-          Real s, t, eye_depth;
-          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, s, t, eye_depth, counts_);
+          Answer a;
+          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, a.st.x, a.st.y,
+                                       a.eye_depth, counts_);
           failed = failed || r == Solve::failed;
           if (r != Solve::inside) continue;
-          const Vec2 st(s, t);
-          if (std::any_of(found.begin(), found.begin() + found_count, [&](const Vec2& o) {
-                counts_.ops += kSameAnswerOps;
-                return glm::length(o - st) < 1e-6;
-              }))
+          found = true;
+          counts_.ops += kClipTestOps;
+          if (a.eye_depth < clip_.near || a.eye_depth > clip_.far) {
+            ++counts_.clipped;
             continue;
-          found[found_count++] = st;
-          emit_centre(piece, screen, x, y, st, eye_depth);
+          }
+          counts_.ops += ops::compares(1);
+          if (!nearest || a.eye_depth < nearest->eye_depth) nearest = a;
         }
-        if (failed && found_count == 0) ++counts_.newton_failures;
+        if (nearest) emit_centre(piece, screen, x, y, *nearest);
+        if (failed && !found) ++counts_.newton_failures;
       }
     }
   }
 
-  void emit_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, Vec2 st, Real eye_depth) {
+  void emit_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, const Answer& a) {
     counts_.ops += kEmitCentreOps;
-    if (eye_depth < clip_.near || eye_depth > clip_.far) {
-      ++counts_.clipped;
-      return;
-    }
     const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
-    emit_(Fragment{x, y, piece.u0 + st.x * piece.du, piece.v0 + st.y * piece.dv, eye_depth,
+    emit_(Fragment{x, y, piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv, a.eye_depth,
                    {screen[0], screen[3], screen[12], screen[15]},
                    {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}});
   }
@@ -414,7 +442,9 @@ class Subdivider {
     const Vec2 a = screen[0], b = screen[3], d = screen[15], e = screen[12];
     const Real area = std::abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
                                (e.x * a.y - a.x * e.y)) / 2;
-    (*leaves_)(Leaf{x, y, piece.u0 + piece.du / 2, piece.v0 + piece.dv / 2, middle.q.z, area});
+    Real lo = piece.net.p[0].z, hi = lo;
+    for (const Vec4& q : piece.net.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
+    (*leaves_)(Leaf{x, y, piece.u0 + piece.du / 2, piece.v0 + piece.dv / 2, middle.q.z, area, hi - lo});
   }
 
   // The sign of the Jacobian at each corner of a rational patch is that of the cross product of
@@ -437,21 +467,30 @@ class Subdivider {
   SubdivisionCounts& counts_;
   const FragmentSink& emit_;
   const LeafSink* leaves_;
-  std::vector<Piece> stack_;
+  std::unique_ptr<Piece[]> stack_;  // not cleared: each entry is written before it is read
   std::size_t top_ = 0;
 };
 
 }  // namespace
 
+std::uint64_t default_visits(const PixelWindow& window) {
+  return visit_allowance(visit_pool(window.x_end - window.x_begin, window.y_end - window.y_begin), 0);
+}
+
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit) {
-  Subdivider(window, clip, counts, emit).run(patch);
+  subdivide(patch, window, clip, default_visits(window), counts, emit);
+}
+
+void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit) {
+  Subdivider(window, clip, counts, emit).run(patch, max_visits);
 }
 
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-                           SubdivisionCounts& counts, const LeafSink& emit) {
+                           std::uint64_t max_visits, SubdivisionCounts& counts, const LeafSink& emit) {
   const FragmentSink none;
-  Subdivider(window, clip, counts, none, &emit).run(patch);
+  Subdivider(window, clip, counts, none, &emit).run(patch, max_visits);
 }
 
 }  // namespace fb76

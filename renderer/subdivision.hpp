@@ -51,7 +51,8 @@ struct SubdivisionCounts {
   std::uint64_t splits = 0;           // nets split in two
   std::uint64_t leaves = 0;           // pieces under a pixel
   std::uint64_t culled = 0;           // pieces dropped whole: outside the window or depth range
-  std::uint64_t capped = 0;           // pieces dropped at the depth cap (kMaxLevel splits)
+  std::uint64_t capped = 0;           // pieces dropped because they cannot shrink (kMaxLevel splits)
+  std::uint64_t bounded = 0;          // pieces left unvisited at the work bound (renderer/work_bound.hpp)
   std::uint64_t newton_failures = 0;  // centres near a leaf where Newton did not converge
   std::uint64_t clipped = 0;          // covered centres outside [near, far]
   std::uint64_t visits = 0;            // pieces looked at (each one's bounds computed)
@@ -60,14 +61,23 @@ struct SubdivisionCounts {
   FloatOps ops;                        // what all of it computed
 };
 
-// At most this many halvings in each parameter: 2^-24 of a patch is far below any pixel of a
-// 512x512 picture, so only degenerate input (a patch that never shrinks on screen) reaches it.
-inline constexpr int kMaxLevel = 24;
+// At most this many halvings in each parameter: 2^-32 of a patch brings a plane a million units
+// wide, seen from a unit away, under a pixel, so only degenerate input (a patch that never
+// shrinks on screen, or one 10^9 times larger than the picture) reaches it.
+// A piece that would have to be halved again along an axis already at the cap cannot shrink
+// that way: it is dropped and counted (halving the other axis would not shorten it).
+inline constexpr int kMaxLevel = 32;
 
 using FragmentSink = std::function<void(const Fragment&)>;
 
+// At most `max_visits` pieces are looked at (renderer/work_bound.hpp); the rest are counted as
+// `bounded`. The default is what one patch may have in a picture of the window's size.
+std::uint64_t default_visits(const PixelWindow& window);
+
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit);
+void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit);
 
 // A leaf as Catmull's 1974 texture averaging used it: a patch fragment about a pixel in size,
 // sampled at its middle, weighted by the area it covers.
@@ -76,12 +86,13 @@ struct Leaf {
   Real u, v;       // the patch parameters of its middle
   Real eye_depth;  // of its middle
   Real area;       // on screen, in pixels (the quadrilateral of its four corners)
+  Real depth_spread;  // the eye depths its control points span: the surface's own change across it
 };
 using LeafSink = std::function<void(const Leaf&)>;
 
 // The same subdivision, handing over every leaf whose middle falls in the window and the depth
 // range, instead of the pixel centres the leaves cover.
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-                           SubdivisionCounts& counts, const LeafSink& emit);
+                           std::uint64_t max_visits, SubdivisionCounts& counts, const LeafSink& emit);
 
 }  // namespace fb76

@@ -125,11 +125,12 @@ TEST(Clock, AFlatSquareCostsWhatIsWorkedOutByHand) {
   // (10 compares): 74 add, 32 div; per piece not culled: the depth range and the leaf test, 38
   // add; per split: the axis (97 add) and the split (97 add, 97 mul); per leaf: its centre
   // range (8), the fold test (28 add, 8 mul), one evaluation of the net (198 add, 284 mul), the
-  // residual (5 add, 2 mul, 1 div), the tests after it (9 add) and the fragment (4 add, 2 mul).
+  // residual (5 add, 2 mul, 1 div), the tests after it with the edge margins (13 add, 2 div), the
+  // answer's clip test and the choice of the nearest (3 add) and the fragment (2 add, 2 mul).
   const FloatOps sub = s.subdivision.ops;
-  EXPECT_EQ(sub.add, 383u * 74 + 255u * 38 + 191u * 194 + 64u * (8 + 28 + 198 + 5 + 9 + 4));
+  EXPECT_EQ(sub.add, 383u * 74 + 255u * 38 + 191u * 194 + 64u * (8 + 28 + 198 + 5 + 13 + 3 + 2));
   EXPECT_EQ(sub.mul, 191u * 97 + 64u * (8 + 284 + 2 + 2));
-  EXPECT_EQ(sub.div, 383u * 32 + 64u * 1);
+  EXPECT_EQ(sub.div, 383u * 32 + 64u * (1 + 2));
   EXPECT_EQ(sub.sqrt + sub.trig + sub.power, 0u);
   // Shading, per fragment: its depth word (6 add, 2 mul, 1 div); the patch's point and normal
   // (an evaluation, 150 add and 236 mul; the cross product, three lengths, the test and the

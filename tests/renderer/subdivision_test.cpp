@@ -128,7 +128,7 @@ TEST(Subdivision, PatchCrossingTheEyePlaneIsClippedCorrectly) {
   EXPECT_EQ(unexplained, 0);
 }
 
-// A patch so large on screen that 24 halvings per axis cannot bring it under a pixel: the
+// A patch so large on screen that 32 halvings per axis cannot bring it under a pixel: the
 // subdivision gives up on it at the cap, counts that, and finishes at once.
 TEST(Subdivision, APatchThatCannotReachPixelSizeIsCappedAndCounted) {
   const Scene scene = test::scene_of(test::pixel_camera(), {test::flat_patch(Vec3(-1e12, -1e12, 0), Vec3(2e12, 0, 0), Vec3(0, 2e12, 0))});

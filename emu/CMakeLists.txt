@@ -12,6 +12,7 @@ add_library(fb76_emu
   dump_description.cpp
   frame_buffer_device.cpp
   frame_buffer_driver.cpp
+  job_warnings.cpp
   machine.cpp
   run_control.cpp
   scene_inputs.cpp

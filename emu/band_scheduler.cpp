@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "emu/job_warnings.hpp"
 #include "renderer/band_renderer.hpp"
 #include "renderer/screen_scene.hpp"
 
@@ -52,7 +53,7 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
   Machine machine(memory, layout);
   const auto start = std::chrono::steady_clock::now();
   const ScreenScene screen(scene, layout.width(), layout.height());
-  JobResult job{Film(layout.width(), layout.height()), screen.depth, {}, {}, {}};
+  JobResult job{Film(layout.width(), layout.height()), screen.depth, {}, {}, {}, {}};
   FrameBufferDevice& device = machine.device();
   if (hooks.started) hooks.started(LiveJob{&job.stats, &device});
 
@@ -73,6 +74,7 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
   job.transfers = device.transfers();
   job.time = emulated_time(job_counts(job.stats, job.transfers));
   job.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  job.warnings = job_warnings(job.stats, screen.depth_range);
   return job;
 }
 

@@ -7,6 +7,8 @@
 
 #include <array>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "emu/clock.hpp"
 #include "emu/frame_buffer_device.hpp"
@@ -27,6 +29,7 @@ struct JobResult {
   RenderStats stats;
   std::array<DeviceTransfers, kBusUses> transfers{};  // Unibus cycles at the device, by use
   EmulatedTime time;  // what the job took the 1976 machine (the clock and its cost table)
+  std::vector<std::string> warnings;  // for the user (emu/job_warnings.hpp)
 };
 
 // What a job has done so far, readable on the render thread while it runs (for the clock).

@@ -6,6 +6,7 @@ add_library(fb76_renderer
   band_renderer.cpp
   bezier_patch.cpp
   camera.cpp
+  depth_range.cpp
   environment.cpp
   newell_format.cpp
   oiio_texture_filter.cpp

@@ -7,6 +7,7 @@
 
 #include "framebuffer/depth_mapping.hpp"
 #include "renderer/camera.hpp"
+#include "renderer/depth_range.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/subdivision.hpp"
 
@@ -25,14 +26,14 @@ struct ScreenScene {
   const Scene& scene;
   int width, height;
   ScreenProjection projection;
+  DepthRange depth_range;  // with the note of how it was chosen
   DepthMapping depth;
   std::vector<ScreenPatchEntry> patches;
 
   DepthClip clip() const;
 };
 
-// The depth range set tightly from the scene: the eye depths of all control points (the
-// surface lies in their convex hull), unless the scene gives near or far.
+// The mapping of choose_depth_range (renderer/depth_range.hpp).
 DepthMapping tight_depth_range(const Scene& scene, const ScreenProjection& projection);
 
 }  // namespace fb76

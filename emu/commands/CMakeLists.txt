@@ -7,6 +7,7 @@ add_library(fb76_commands
   generate_command.cpp
   line_fit.cpp
   patch_file_text.cpp
+  picture_strip.cpp
   plot.cpp
   render_command.cpp
   render_outputs.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "emu/band_scheduler.hpp"
+#include "emu/commands/command_exit.hpp"
 #include "emu/commands/fidelity_report.hpp"
 #include "emu/commands/figure_list.hpp"
 #include "emu/commands/plot.hpp"
@@ -210,6 +211,10 @@ void write_markdown(const std::string& text, const std::filesystem::path& path) 
 void run_fidelity(FidelityOptions o) {
   if (o.quick) o.sizes = kQuickSizes;
   const std::filesystem::path scenes = std::filesystem::path(o.fixtures) / "scenes";
+  if (!std::filesystem::is_directory(scenes))
+    throw CommandExit(2, "fb76 fidelity: no fixtures folder at '" + o.fixtures +
+                             "' (it holds the figures' scenes): run it from the repository's root, or name the "
+                             "folder with --fixtures DIR");
   std::filesystem::create_directories(o.out);
   Measurements m;
   m.figures = time_figures(scenes, o.quick);

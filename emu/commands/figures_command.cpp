@@ -1,12 +1,15 @@
 #include "emu/commands/figures_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "emu/band_scheduler.hpp"
+#include "emu/commands/command_exit.hpp"
 #include "emu/commands/figure_list.hpp"
+#include "emu/commands/picture_strip.hpp"
 #include "emu/scene_inputs.hpp"
 #include "framebuffer/output_set.hpp"
 #include "framebuffer/picture_export.hpp"
@@ -17,32 +20,8 @@ namespace fb76 {
 
 namespace {
 
-// Grey pictures placed side by side, each centred in a slot as tall as the tallest.
-struct Strip {
-  int height = 512;
-  int width = 0;
-  std::vector<std::vector<std::uint8_t>> pixels;  // per picture
-  std::vector<std::pair<int, int>> sizes;
-  void add(std::vector<std::uint8_t> p, int w, int h) {
-    pixels.push_back(std::move(p)), sizes.push_back({w, h}), width += w;
-  }
-  std::string png(const std::filesystem::path& path) const {
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * height, 0);
-    int x0 = 0;
-    for (std::size_t k = 0; k < pixels.size(); ++k) {
-      const auto [w, h] = sizes[k];
-      const int y0 = (height - h) / 2;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-          out[static_cast<std::size_t>(y0 + y) * width + x0 + x] = pixels[k][static_cast<std::size_t>(y) * w + x];
-      x0 += w;
-    }
-    return encode_png8(path, width, height, 1, out);
-  }
-};
-
 // A pattern or an environment map, enlarged by whole texels to fit 512x512.
-void add_map(Strip& strip, const Texture& map) {
+void add_map(PictureStrip& strip, const Texture& map) {
   const int scale = std::max(1, std::min(512 / map.width(), 512 / map.height()));
   const auto bytes = texture_bytes(map);
   std::vector<std::uint8_t> big(static_cast<std::size_t>(map.width()) * scale * map.height() * scale);
@@ -59,11 +38,17 @@ JobResult render(const std::filesystem::path& scene_file, Scene& scene, OutputSe
   for (const auto& file : scene_inputs(scene_file)) outputs.add_input(file, "a file a scene reads");
   for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
   Memory memory;
-  return run_job(scene, BandLayout::utah(), memory);
+  JobResult job = run_job(scene, BandLayout::utah(), memory);
+  for (const std::string& w : job.warnings) std::cerr << "fb76: warning: " << scene_file.string() << ": " << w << '\n';
+  return job;
 }
 
 // Nothing is written until every figure is rendered; then all are, or none (output_set.hpp).
 void run_figures(const std::string& out, const std::string& fixtures) {
+  if (!std::filesystem::is_directory(std::filesystem::path(fixtures) / "scenes"))
+    throw CommandExit(2, "fb76 figures: no fixtures folder at '" + fixtures +
+                             "' (it holds the figures' scenes, patches and patterns): run fb76 figures from the "
+                             "repository's root, or name the folder with --fixtures DIR");
   std::filesystem::create_directories(out);
   OutputSet outputs;  // output k: figure k's picture, checked before the first render; then the strips
   for (const Figure& f : kFigures) outputs.add_output(std::filesystem::path(out) / (std::string(f.name) + ".png"), "a figure");
@@ -76,7 +61,7 @@ void run_figures(const std::string& out, const std::string& fixtures) {
     outputs.set_contents(static_cast<std::size_t>(number - 1), encode_picture(job.film, job.depth, picture));
     std::cout << "[" << number << "/" << std::size(kFigures) << "] " << f.caption << ": " << picture.string();
     // As the paper shows them: the pattern (or the environment) left, the object right.
-    Strip strip;
+    PictureStrip strip;
     if (const SurfaceTexture* t = scene.objects[0].texture.get()) {
       add_map(strip, t->texture());
     } else if (scene.environment && scene.objects[0].reflectivity > 0) {
@@ -88,9 +73,10 @@ void run_figures(const std::string& out, const std::string& fixtures) {
       const JobResult second = render(std::filesystem::path(fixtures) / "scenes" / f.second, other, outputs);
       strip.add(second.film.display_bytes(), second.film.width, second.film.height);
     }
-    if (strip.pixels.size() > 1) {
+    if (strip.count() > 1) {
       const auto shown = std::filesystem::path(out) / (std::string(f.name) + "-as-printed.png");
-      outputs.set_contents(outputs.add_output(shown, "a figure as printed"), strip.png(shown));
+      outputs.set_contents(outputs.add_output(shown, "a figure as printed"),
+                           encode_png8(shown, strip.width(), strip.height(), 1, strip.bytes()));
       std::cout << ", " << shown.string();
     }
     const Span t = job.time.total();

@@ -1,5 +1,8 @@
 #include "emu/commands/generate_command.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -25,6 +28,13 @@ struct GenerateOptions {
   int size = 256;
   std::optional<std::uint32_t> seed;
 };
+
+// A name a picture reader would take for a picture (PNG, TIFF, OpenEXR, JPEG).
+bool is_picture_name(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".exr" || ext == ".jpg" || ext == ".jpeg";
+}
 
 std::string png_of(const Texture& t, const std::string& path) {
   return encode_png8(path, t.width(), t.height(), 1, texture_bytes(t));
@@ -54,6 +64,9 @@ std::string contents_of(const GenerateOptions& o) {
 void run_generate(const GenerateOptions& o) {
   if (o.source == "photo" && o.from.empty()) throw CommandExit(2, "fb76: generate photo needs --from PICTURE");
   if (o.source != "anamorph") check_png_name(o.output);
+  if (o.source == "anamorph" && is_picture_name(o.output))
+    throw CommandExit(2, "fb76: generate anamorph writes a patch file (text), not a picture: name it .txt, not " +
+                             o.output);
   OutputSet outputs;
   if (!o.from.empty()) outputs.add_input(o.from, "the photograph (--from)");
   const std::size_t out = outputs.add_output(o.output, o.source == "anamorph" ? "the patch file" : "the pattern");

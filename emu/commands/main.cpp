@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/console_commands.hpp"
@@ -21,6 +22,21 @@
 #include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 
+namespace fb76 {
+
+// The first word names no command: say which there are (CLI11 would say a subcommand is required).
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == argv[1]) return {};
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  return "fb76: unknown command '" + std::string(argv[1]) + "': expected one of " + names + " (fb76 --help)";
+}
+
+}  // namespace fb76
+
 int main(int argc, char** argv) {
   CLI::App app("fb76: the 1976 Blinn & Newell frame-buffer pipeline, emulated", "fb76");
   app.require_subcommand(1);
@@ -32,6 +48,10 @@ int main(int argc, char** argv) {
 #ifdef FB76_HAVE_VIEWER
   fb76::add_view_command(app);
 #endif
+  if (const std::string unknown = fb76::unknown_command(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown << '\n';
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -48,6 +48,7 @@ void run_render(const RenderOptions& o) {
       if (band == *o.dump_band) outputs.set_dump(m);
     };
   const JobResult job = run_job(scene, layout, memory, hooks);
+  for (const std::string& w : job.warnings) std::cerr << "fb76: warning: " << w << '\n';
   outputs.set_picture(job.film, job.depth);
   if (outputs.has_dump()) {
     if (!o.dump_band) outputs.set_dump(memory);

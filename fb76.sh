@@ -6,7 +6,8 @@
 #                              (default: out/figures) and say where they are
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
 #                              debug, asan (AddressSanitizer + UndefinedBehaviorSanitizer) or
-#                              tsan (ThreadSanitizer); the viewer's tests run under xvfb-run
+#                              tsan (ThreadSanitizer: the tests whose code runs on several
+#                              threads); the viewer's tests run under xvfb-run
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -29,11 +30,12 @@ install_missing() {
 
 build() {
   local preset=$1
+  shift
   if [ ! -f "build/$preset/CMakeCache.txt" ]; then
     # CI treats warnings as errors; a developer's build only shows them.
     cmake --preset "$preset" -DFB76_WERROR="$([ "${CI:-}" = true ] && echo ON || echo OFF)"
   fi
-  cmake --build --preset "$preset"
+  cmake --build --preset "$preset" ${1:+--target "$@"}
 }
 
 figures() {
@@ -48,8 +50,15 @@ figures() {
 run_tests() {
   local preset=${1:-release}
   case "$preset" in release|debug|asan|tsan) ;; *) echo "fb76: unknown preset '$preset': expected release, debug, asan or tsan" >&2; exit 2 ;; esac
-  build "$preset"
-  ctest --preset "$preset" -j2
+  if [ "$preset" = tsan ]; then
+    # A data race can only show where threads run: ThreadSanitizer gets the tests labelled
+    # `threads` (the viewer's window tests and the threaded units; tests/CMakeLists.txt).
+    build tsan fb76 fb76_thread_tests fb76_viewer_tests
+    ctest --preset tsan -j2 -L threads
+  else
+    build "$preset"
+    ctest --preset "$preset" -j2
+  fi
 }
 
 case "${1:-}" in

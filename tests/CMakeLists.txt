@@ -5,15 +5,16 @@ add_executable(fb76_tests
   emu/address_map_test.cpp
   emu/band_scheduler_test.cpp
   emu/clock_test.cpp
+  emu/commands/cli_messages_test.cpp
   emu/commands/cli_outputs_test.cpp
   emu/commands/cli_test.cpp
   emu/commands/console_commands_test.cpp
   emu/commands/fidelity_test.cpp
+  emu/commands/picture_strip_test.cpp
   emu/console_numbers_test.cpp
   emu/console_test.cpp
   emu/dump_description_test.cpp
   emu/frame_buffer_device_test.cpp
-  emu/run_control_test.cpp
   emu/scene_inputs_test.cpp
   emu/stop_description_test.cpp
   emu/unibus_test.cpp
@@ -23,7 +24,6 @@ add_executable(fb76_tests
   emu/viewer/viewport_test.cpp
   framebuffer/band_layout_test.cpp
   framebuffer/memory_image_test.cpp
-  framebuffer/memory_test.cpp
   framebuffer/output_set_test.cpp
   framebuffer/picture_export_test.cpp
   framebuffer/word_test.cpp
@@ -31,6 +31,7 @@ add_executable(fb76_tests
   renderer/anamorph_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
@@ -48,6 +49,19 @@ target_compile_definitions(fb76_tests PRIVATE
 add_dependencies(fb76_tests fb76)
 # A test that cannot run here says why and is counted as skipped, not passed.
 gtest_discover_tests(fb76_tests DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# The tests whose code runs on more than one thread (the render thread under the viewer's run
+# control, the memory read while written). They carry the label `threads`: the ThreadSanitizer
+# leg builds and runs only these and the viewer's window tests (./fb76.sh test tsan), since a
+# data race can only show where threads run.
+add_executable(fb76_thread_tests
+  emu/run_control_test.cpp
+  framebuffer/memory_test.cpp)
+target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main)
+target_compile_definitions(fb76_thread_tests PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fb76_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in a test.
 find_package(benchmark REQUIRED)
@@ -79,6 +93,6 @@ if(FB76_VIEWER)
   # whole stack, deadlocks with Mesa's threads). The rest of the suite keeps leak checking;
   # AddressSanitizer's other checks stay on here.
   gtest_discover_tests(fb76_viewer_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120
+                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120 LABELS threads
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

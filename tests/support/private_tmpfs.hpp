@@ -38,7 +38,8 @@ inline std::optional<ScriptRun> run_in_private_tmpfs(const std::filesystem::path
   if (probe.status != 0) {
     std::string said = probe.output;
     while (!said.empty() && said.back() == '\n') said.pop_back();
-    why = "unshare -m is not permitted here (" + said + "): needs root or CAP_SYS_ADMIN";
+    why = "unshare -m is not permitted here (" + said +
+          "): needs root or CAP_SYS_ADMIN, and a root that is a mount point (not a chroot)";
     return std::nullopt;
   }
   std::filesystem::create_directories(mount_point);

@@ -3,16 +3,19 @@
 # FFTW3 for Fourier synthesis of patterns.
 add_library(fb76_renderer
   anamorph.cpp
+  arithmetic.cpp
   band_renderer.cpp
   bezier_patch.cpp
   camera.cpp
   environment.cpp
+  fp11_float.cpp
   newell_format.cpp
   oiio_texture_filter.cpp
   render_stats.cpp
   scene_reader.cpp
   screen_scene.cpp
   subdivision.cpp
+  subdivision_in.cpp
   surface_texture.cpp
   texture.cpp
   texture_filter.cpp
@@ -22,3 +25,23 @@ target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm
   PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::OIIO PkgConfig::FFTW3)
+
+# The arithmetic core once more per arithmetic mode (renderer/real.hpp, docs/accuracy.md): only
+# the subdivision and its entry point, each in the mode's own namespace, so that the modes add
+# two small files' compilation each to the build.
+foreach(mode IN ITEMS 1 2 3)  # float, fp11, fp11-chop: renderer/arith/mode_real.hpp
+  add_library(fb76_arith_${mode} OBJECT subdivision.cpp arith/mode_entry.cpp)
+  target_compile_definitions(fb76_arith_${mode} PRIVATE FB76_ARITH=${mode})
+  target_include_directories(fb76_arith_${mode} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fb76_arith_${mode} PRIVATE glm::glm)
+  if(mode EQUAL 1)
+    # In host float every double constant and int of the core narrows to float: that is the
+    # mode, so -Wconversion (of fb76_warnings) would flag the whole file.
+    target_compile_options(fb76_arith_${mode} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                           $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${FB76_WERROR}>:-Werror>)
+  else()
+    target_link_libraries(fb76_arith_${mode} PRIVATE fb76_warnings)
+  endif()
+  target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_arith_${mode}>)
+endforeach()
+

@@ -6,6 +6,7 @@
 
 #include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
+#include "renderer/subdivision_in.hpp"
 #include "renderer/texture_footprint.hpp"
 
 namespace fb76 {
@@ -207,10 +208,11 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, F
     if (hooks.before_patch) hooks.before_patch(index);
     const SurfaceTexture* texture = patch.object->texture.get();
     if (texture && texture->filter() == FilterKind::catmull) {
-      subdivide_into_leaves(patch.screen, window, clip, stats.subdivision,
-                            [&](const Leaf& leaf) { catmull.store(patch, leaf); });
+      subdivide_into_leaves_in(scene.scene.arith, patch.screen, window, clip, stats.subdivision, stats.arithmetic,
+                               [&](const Leaf& leaf) { catmull.store(patch, leaf); });
     } else {
-      subdivide(patch.screen, window, clip, stats.subdivision, [&](const Fragment& f) { store.store(index, f); });
+      subdivide_in(scene.scene.arith, patch.screen, window, clip, stats.subdivision, stats.arithmetic,
+                   [&](const Fragment& f) { store.store(index, f); });
     }
   }
 }

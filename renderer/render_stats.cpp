@@ -22,6 +22,13 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
   line("capped subdivisions", s.subdivision.capped);
   line("newton failures", s.subdivision.newton_failures);
   line("clipped fragments", s.subdivision.clipped);
+  // The FP11 modes' exceptional results (renderer/fp11_float.hpp); none in double precision.
+  if (s.arithmetic.underflows || s.arithmetic.errors()) {
+    line("FP11 underflows to zero", s.arithmetic.underflows);
+    line("FP11 overflows", s.arithmetic.overflows);
+    line("FP11 divisions by zero", s.arithmetic.divisions_by_zero);
+    line("FP11 bad operands", s.arithmetic.bad_operands);
+  }
   line("fragments", s.fragments);
   line("depth-test failures", s.depth_test_failures);
   line("fragments shaded", s.fragments_shaded);

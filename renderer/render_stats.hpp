@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "framebuffer/memory.hpp"
+#include "renderer/fp11_float.hpp"
 #include "renderer/subdivision.hpp"
 #include "renderer/texture_filter.hpp"
 
@@ -16,6 +17,7 @@ struct RenderStats {
   std::uint64_t patches = 0;         // patch x band pairs subdivided
   std::uint64_t patches_culled = 0;  // patch x band pairs whose screen bounds miss the band
   SubdivisionCounts subdivision;
+  Fp11Errors arithmetic;  // what the FP11 modes' numbers reported (renderer/arithmetic.hpp)
   std::uint64_t fragments = 0;           // covered pixel centres inside the depth range
   std::uint64_t depth_test_failures = 0; // fragments behind what the depth plane held
   std::uint64_t fragments_shaded = 0;    // stores (and Catmull leaves) that were shaded

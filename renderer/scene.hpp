@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/arithmetic.hpp"
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
 #include "renderer/environment.hpp"
@@ -39,6 +40,7 @@ struct Scene {
   std::optional<Real> near;
   std::optional<Real> far;
   std::optional<Environment> environment;  // what reflective objects mirror
+  Arithmetic arith = Arithmetic::double_precision;  // of the subdivision ([render] arith)
   std::vector<std::string> warnings;       // "file:line: warning: ..." for the user
 };
 

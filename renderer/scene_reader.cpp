@@ -141,6 +141,15 @@ Light read_light(const std::filesystem::path& file, const toml::table& t) {
   return light;
 }
 
+// [render]: how the renderer computes (docs/scene-format.md).
+Arithmetic read_arithmetic(const std::filesystem::path& file, const toml::table& t) {
+  TableReader r(file, t, "[render]", {"arith"});
+  const std::string name = r.string("arith", "double");
+  const auto arith = arithmetic_named(name);
+  if (!arith) r.fail_at("arith", "unknown arithmetic '" + name + "': expected one of " + kArithmeticNames);
+  return *arith;
+}
+
 // The picture a table's 'file' names; a file that cannot be read is an error at that line.
 GreyPicture read_picture(const TableReader& r, const std::filesystem::path& path, const char* what) {
   try {
@@ -265,11 +274,12 @@ Scene read_scene(const std::filesystem::path& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
   }
-  TableReader top(path, root, "the scene", {"camera", "light", "object", "environment"});
+  TableReader top(path, root, "the scene", {"camera", "light", "object", "environment", "render"});
 
   Scene scene;
   scene.camera = read_camera(path, subtable(path, root, "camera", true), scene);
   scene.light = read_light(path, subtable(path, root, "light", false));
+  scene.arith = read_arithmetic(path, subtable(path, root, "render", false));
   if (root.contains("environment"))
     scene.environment = read_environment(path, subtable(path, root, "environment", true), scene);
 

@@ -8,8 +8,16 @@
 #include "renderer/bezier_patch.hpp"
 
 namespace fb76 {
+FB76_ARITH_BEGIN  // the mode's namespace when compiled per arithmetic mode (real.hpp)
 
 namespace {
+
+// Unqualified below, so that a mode's number type finds its own (argument-dependent lookup).
+using glm::dot;
+using glm::length;
+using std::abs;
+using std::ceil;
+using std::floor;
 
 // A piece of the patch: its own net and the square of patch parameters it stands for.
 struct Piece {
@@ -101,7 +109,7 @@ Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
   for (int k = 0; k < 4; ++k)
     for (int m = 0; m < 3; ++m) {
       const Vec2 d = s[k * across + (m + 1) * along] - s[k * across + m * along];
-      length += std::abs(d.x) + std::abs(d.y);
+      length += abs(d.x) + abs(d.y);
     }
   return length;
 }
@@ -110,8 +118,8 @@ Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
 Real w_variation(const ScreenPatch& n, Axis axis) {
   Real v = 0;
   for (int k = 0; k < 4; ++k)
-    v = std::max(v, axis == Axis::u ? std::abs(at(n, 3, k).w - at(n, 0, k).w)
-                                    : std::abs(at(n, k, 3).w - at(n, k, 0).w));
+    v = std::max(v, axis == Axis::u ? abs(at(n, 3, k).w - at(n, 0, k).w)
+                                    : abs(at(n, k, 3).w - at(n, k, 0).w));
   return v;
 }
 
@@ -123,7 +131,7 @@ constexpr FloatOps kPlaneTestOps{.add = 5, .mul = 4};
 bool all_outside(const ScreenPatch& n, const Vec4& a, Real b, FloatOps& tally) {
   for (const Vec4& q : n.p) {
     tally += kPlaneTestOps;
-    if (glm::dot(a, q) + b >= 0) return false;
+    if (dot(a, q) + b >= 0) return false;
   }
   return true;
 }
@@ -198,7 +206,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
     const Vec2 f = screen - c;
-    residual = std::max(std::abs(f.x), std::abs(f.y));
+    residual = std::max(abs(f.x), abs(f.y));
     depth = p.q.z;
     if (residual < kConverged) break;
     // d(X/W) = (dX - (X/W) dW) / W
@@ -206,7 +214,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     const Vec2 dt((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     const Real det = ds.x * dt.y - ds.y * dt.x;
     counts.ops += kDerivativeOps;
-    if (!(std::abs(det) > 0)) break;
+    if (!(abs(det) > 0)) break;
     next = at - Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
     counts.ops += kUpdateOps + kSquareTestOps;
     if (!in_unit_square(next.x, next.y, 3)) return Solve::outside;  // another leaf's point
@@ -310,10 +318,10 @@ class Subdivider {
 
   // No pixel centre of the window lies in the screen box: the piece cannot cover one.
   bool holds_no_centre(const ScreenBounds& b) const {
-    const Real x_first = std::max<Real>(window_.x_begin, std::ceil(b.x_min - Real(0.5)));
-    const Real x_last = std::min<Real>(window_.x_end - 1, std::floor(b.x_max - Real(0.5)));
-    const Real y_first = std::max<Real>(window_.y_begin, std::ceil(b.y_min - Real(0.5)));
-    const Real y_last = std::min<Real>(window_.y_end - 1, std::floor(b.y_max - Real(0.5)));
+    const Real x_first = std::max<Real>(window_.x_begin, ceil(b.x_min - Real(0.5)));
+    const Real x_last = std::min<Real>(window_.x_end - 1, floor(b.x_max - Real(0.5)));
+    const Real y_first = std::max<Real>(window_.y_begin, ceil(b.y_min - Real(0.5)));
+    const Real y_last = std::min<Real>(window_.y_end - 1, floor(b.y_max - Real(0.5)));
     return x_first > x_last || y_first > y_last;
   }
 
@@ -348,10 +356,10 @@ class Subdivider {
   }
 
   void cover_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen) {
-    const int x_first = std::max(window_.x_begin, static_cast<int>(std::ceil(b.x_min - 0.5)));
-    const int x_last = std::min(window_.x_end - 1, static_cast<int>(std::floor(b.x_max - 0.5)));
-    const int y_first = std::max(window_.y_begin, static_cast<int>(std::ceil(b.y_min - 0.5)));
-    const int y_last = std::min(window_.y_end - 1, static_cast<int>(std::floor(b.y_max - 0.5)));
+    const int x_first = std::max(window_.x_begin, static_cast<int>(ceil(b.x_min - 0.5)));
+    const int x_last = std::min(window_.x_end - 1, static_cast<int>(floor(b.x_max - 0.5)));
+    const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
+    const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
     counts_.ops += kCentreRangeOps;
     if (x_first > x_last || y_first > y_last) return;
     // Where the image of the leaf may fold over itself (a silhouette runs through it), one
@@ -375,7 +383,7 @@ class Subdivider {
           const Vec2 st(s, t);
           if (std::any_of(found.begin(), found.begin() + found_count, [&](const Vec2& o) {
                 counts_.ops += kSameAnswerOps;
-                return glm::length(o - st) < 1e-6;
+                return length(o - st) < 1e-6;
               }))
             continue;
           found[found_count++] = st;
@@ -404,7 +412,7 @@ class Subdivider {
     counts_.ops += kEmitLeafOps;
     if (!(middle.q.w > 0)) return;
     const Vec2 c(middle.q.x / middle.q.w, middle.q.y / middle.q.w);
-    const int x = static_cast<int>(std::floor(c.x)), y = static_cast<int>(std::floor(c.y));
+    const int x = static_cast<int>(floor(c.x)), y = static_cast<int>(floor(c.y));
     if (x < window_.x_begin || x >= window_.x_end || y < window_.y_begin || y >= window_.y_end) return;
     if (middle.q.z < clip_.near || middle.q.z > clip_.far) {
       ++counts_.clipped;
@@ -412,7 +420,7 @@ class Subdivider {
     }
     // The corners in order round the leaf: (0, 0), (0, 1), (1, 1), (1, 0).
     const Vec2 a = screen[0], b = screen[3], d = screen[15], e = screen[12];
-    const Real area = std::abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
+    const Real area = abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
                                (e.x * a.y - a.x * e.y)) / 2;
     (*leaves_)(Leaf{x, y, piece.u0 + piece.du / 2, piece.v0 + piece.dv / 2, middle.q.z, area});
   }
@@ -454,4 +462,5 @@ void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, 
   Subdivider(window, clip, counts, none, &emit).run(patch);
 }
 
+FB76_ARITH_END
 }  // namespace fb76

@@ -26,6 +26,7 @@ struct RenderOptions {
   std::optional<int> bits;
   std::optional<int> dump_band;
   std::string filter;
+  std::string arith;  // empty: the scene's ([render] arith, double by default)
   bool stats = false;
 };
 
@@ -41,6 +42,7 @@ void run_render(const RenderOptions& o) {
   if (!o.filter.empty())
     for (SceneObject& object : scene.objects)
       if (object.texture) object.texture = with_filter(*object.texture, *filter_named(o.filter));
+  if (!o.arith.empty()) scene.arith = *arithmetic_named(o.arith);
   Memory memory(layout.memory_words());
   JobHooks hooks;
   if (o.dump_band && outputs.has_dump())
@@ -48,6 +50,11 @@ void run_render(const RenderOptions& o) {
       if (band == *o.dump_band) outputs.set_dump(m);
     };
   const JobResult job = run_job(scene, layout, memory, hooks);
+  // An FP11 overflow is stored as zero: the picture is wrong there, so it is always said.
+  if (const Fp11Errors& e = job.stats.arithmetic; e.errors() > 0)
+    std::cerr << "fb76: warning: " << arithmetic_name(scene.arith) << " arithmetic: " << e.overflows
+              << " overflows, " << e.divisions_by_zero << " divisions by zero, " << e.bad_operands
+              << " bad operands (each stored as 0; docs/accuracy.md)\n";
   outputs.set_picture(job.film, job.depth);
   if (outputs.has_dump()) {
     if (!o.dump_band) outputs.set_dump(memory);
@@ -101,6 +108,9 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({8, 16}));
   cmd->add_option("--filter", options->filter, std::string("Read every texture through this filter: ") + kFilterNames)
       ->check(CLI::IsMember({"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"}));
+  cmd->add_option("--arith", options->arith,
+                  std::string("Arithmetic of the subdivision (default: the scene's, else double): ") + kArithmeticNames)
+      ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
   cmd->callback([options] { run_render(*options); });
 }

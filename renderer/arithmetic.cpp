@@ -1,0 +1,29 @@
+#include "renderer/arithmetic.hpp"
+
+#include <array>
+#include <utility>
+
+namespace fb76 {
+
+namespace {
+constexpr std::array<std::pair<std::string_view, Arithmetic>, 4> kNames{{
+    {"double", Arithmetic::double_precision},
+    {"float", Arithmetic::host_float},
+    {"fp11", Arithmetic::fp11},
+    {"fp11-chop", Arithmetic::fp11_chop},
+}};
+}  // namespace
+
+std::optional<Arithmetic> arithmetic_named(std::string_view name) {
+  for (const auto& [n, a] : kNames)
+    if (n == name) return a;
+  return std::nullopt;
+}
+
+std::string arithmetic_name(Arithmetic a) {
+  for (const auto& [n, m] : kNames)
+    if (m == a) return std::string(n);
+  return "?";
+}
+
+}  // namespace fb76

@@ -1,0 +1,32 @@
+#include "renderer/subdivision_in.hpp"
+
+#include "renderer/arith/mode_entries.hpp"
+
+namespace fb76 {
+
+void subdivide_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+                  SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit) {
+  switch (arith) {
+    case Arithmetic::double_precision: return subdivide(patch, window, clip, counts, emit);
+    case Arithmetic::host_float: return arith_float::subdivide_from_double(patch, window, clip, counts, errors, emit);
+    case Arithmetic::fp11: return arith_fp11::subdivide_from_double(patch, window, clip, counts, errors, emit);
+    case Arithmetic::fp11_chop:
+      return arith_fp11_chop::subdivide_from_double(patch, window, clip, counts, errors, emit);
+  }
+}
+
+void subdivide_into_leaves_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window,
+                              const DepthClip& clip, SubdivisionCounts& counts, Fp11Errors& errors,
+                              const LeafSink& emit) {
+  switch (arith) {
+    case Arithmetic::double_precision: return subdivide_into_leaves(patch, window, clip, counts, emit);
+    case Arithmetic::host_float:
+      return arith_float::subdivide_into_leaves_from_double(patch, window, clip, counts, errors, emit);
+    case Arithmetic::fp11:
+      return arith_fp11::subdivide_into_leaves_from_double(patch, window, clip, counts, errors, emit);
+    case Arithmetic::fp11_chop:
+      return arith_fp11_chop::subdivide_into_leaves_from_double(patch, window, clip, counts, errors, emit);
+  }
+}
+
+}  // namespace fb76

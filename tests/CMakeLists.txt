@@ -8,6 +8,7 @@ add_executable(fb76_tests
   emu/commands/cli_outputs_test.cpp
   emu/commands/cli_test.cpp
   emu/commands/console_commands_test.cpp
+  emu/commands/depth_study_test.cpp
   emu/commands/fidelity_test.cpp
   emu/console_numbers_test.cpp
   emu/console_test.cpp
@@ -29,8 +30,10 @@ add_executable(fb76_tests
   framebuffer/word_test.cpp
   renderer/accuracy_test.cpp
   renderer/anamorph_test.cpp
+  renderer/arithmetic_modes_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/fp11_float_test.cpp
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
@@ -38,8 +41,7 @@ add_executable(fb76_tests
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp
   renderer/texture_sources_test.cpp
-  renderer/textured_teapot_test.cpp
-  support/reference_tracer.cpp)
+  renderer/textured_teapot_test.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)
 target_compile_definitions(fb76_tests PRIVATE

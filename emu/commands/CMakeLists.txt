@@ -1,6 +1,15 @@
 # The fb76 program: one file per command, and main.cpp that gathers them.
+# The independent double-precision reference of the tests, for `fb76 accuracy` too.
+add_library(fb76_reference STATIC ${PROJECT_SOURCE_DIR}/tests/support/reference_tracer.cpp)
+target_include_directories(fb76_reference PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fb76_reference PUBLIC fb76_renderer PRIVATE fb76_warnings)
+
 add_library(fb76_commands
+  accuracy_command.cpp
+  arithmetic_accuracy.cpp
   console_commands.cpp
+  depth_study.cpp
+  depth_study_command.cpp
   fidelity_command.cpp
   fidelity_report.cpp
   figures_command.cpp
@@ -12,7 +21,7 @@ add_library(fb76_commands
   render_outputs.cpp
   time_ratio.cpp)
 target_link_libraries(fb76_commands
-  PUBLIC fb76_emu CLI11::CLI11
+  PUBLIC fb76_emu fb76_reference CLI11::CLI11
   PRIVATE fb76_warnings PkgConfig::OIIO)
 
 add_executable(fb76 main.cpp)

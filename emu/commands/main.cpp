@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "emu/commands/accuracy_command.hpp"
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/console_commands.hpp"
+#include "emu/commands/depth_study_command.hpp"
 #include "emu/commands/fidelity_command.hpp"
 #include "emu/commands/figures_command.hpp"
 #include "emu/commands/generate_command.hpp"
@@ -29,6 +31,8 @@ int main(int argc, char** argv) {
   fb76::add_figures_command(app);
   fb76::add_console_commands(app);
   fb76::add_fidelity_command(app);
+  fb76::add_accuracy_command(app);
+  fb76::add_depth_study_command(app);
 #ifdef FB76_HAVE_VIEWER
   fb76::add_view_command(app);
 #endif

@@ -1,0 +1,100 @@
+#include "emu/commands/depth_study_command.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emu/commands/depth_study.hpp"
+#include "framebuffer/picture_export.hpp"
+
+namespace fb76 {
+
+namespace {
+
+struct DepthStudyOptions {
+  std::string out;
+};
+
+struct StudyRange {
+  const char* name;
+  DepthMapping range;
+};
+
+// The surfaces sit at eye depth 19.5 to 20.5, where the teapot is; the ranges around them.
+constexpr double kCentre = 20, kHalfSpan = 0.5;
+const std::array<StudyRange, 5> kRanges{{
+    {"tight", {19, 21}},
+    {"the teapot's", {18.2784, 22.7610}},
+    {"moderate", {10, 40}},
+    {"wide", {1, 100}},
+    {"very wide", {0.1, 1000}},
+}};
+constexpr std::array<DepthFormat, 4> kFormats{DepthFormat::linear16, DepthFormat::linear24, DepthFormat::linear32,
+                                              DepthFormat::inverse16};
+
+void print_study() {
+  std::printf(
+      "| depth range | word | theory: smallest δ | measured | measured − theory, codes | resolved at ½ code "
+      "| ties (δ = 0): second drawn shown |\n|---|---|---|---|---|---|---|\n");
+  for (const StudyRange& r : kRanges) {
+    const SurfacePair pair(r.range, kCentre, kHalfSpan, 0);
+    for (DepthFormat f : kFormats) {
+      const double theory = theoretical_delta(f, r.range, pair.z_far);
+      const double measured = smallest_resolved_delta(pair, f);
+      const int at_half = pair.covered - pair.unresolved(f, theory / 2);
+      std::printf("| %s %g–%g | %s | %.3e | %.3e | %+.4f | %.1f %% | %d of %d |\n", r.name, r.range.near,
+                  r.range.far, depth_format_name(f).c_str(), theory, measured, (measured - theory) / theory,
+                  100.0 * at_half / pair.covered, pair.covered - pair.unresolved(f, 0), pair.covered);
+    }
+    std::fflush(stdout);
+  }
+}
+
+// Rows: the ranges; columns: the formats; white where the nearer surface shows at half a code
+// of the 16-bit linear word, red where the farther one does.
+void write_study_picture(const std::filesystem::path& png) {
+  constexpr int gap = 4;
+  const int width = static_cast<int>(kFormats.size()) * (kStudyWidth + gap) - gap;
+  const int height = static_cast<int>(kRanges.size()) * (kStudyHeight + gap) - gap;
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3, 40);
+  for (std::size_t row = 0; row < kRanges.size(); ++row) {
+    const DepthMapping& range = kRanges[row].range;
+    const double delta = theoretical_delta(DepthFormat::linear16, range, 0) / 2;
+    const SurfacePair pair(range, kCentre, kHalfSpan, delta);
+    for (std::size_t col = 0; col < kFormats.size(); ++col)
+      for (int y = 0; y < kStudyHeight; ++y)
+        for (int x = 0; x < kStudyWidth; ++x) {
+          const std::size_t i = static_cast<std::size_t>(y) * kStudyWidth + x;
+          if (std::isnan(pair.farther[i]) || std::isnan(pair.nearer[i])) continue;
+          const bool shown = depth_code(kFormats[col], range, pair.nearer[i]) < depth_code(kFormats[col], range, pair.farther[i]);
+          const int px = static_cast<int>(col) * (kStudyWidth + gap) + x, py = static_cast<int>(row) * (kStudyHeight + gap) + y;
+          const std::size_t o = (static_cast<std::size_t>(py) * width + px) * 3;
+          rgb[o] = 255;
+          rgb[o + 1] = shown ? 255 : 40;
+          rgb[o + 2] = shown ? 255 : 40;
+        }
+  }
+  export_png8(png, width, height, 3, rgb);
+}
+
+}  // namespace
+
+void add_depth_study_command(CLI::App& app) {
+  auto o = std::make_shared<DepthStudyOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "depth-study", "Measure the smallest distance between two surfaces each depth word resolves, against theory");
+  cmd->add_option("--out", o->out, "Folder for the picture depth-study.png (none without it)");
+  cmd->callback([o] {
+    print_study();
+    if (!o->out.empty()) {
+      std::filesystem::create_directories(o->out);
+      write_study_picture(std::filesystem::path(o->out) / "depth-study.png");
+    }
+  });
+}
+
+}  // namespace fb76

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "emu/commands/arithmetic_accuracy.hpp"
+#include "emu/clock.hpp"
 #include "emu/commands/plot.hpp"
 #include "renderer/scene_reader.hpp"
 
@@ -21,6 +22,7 @@ struct AccuracyOptions {
   std::string out;
   double scale = 4;  // codes at either end of the error pictures' colour bar
   std::string font = kDefaultFont;
+  bool verbose = false;
 };
 
 std::string scene_label(const std::string& scene) {
@@ -37,18 +39,22 @@ std::string cell(const ErrorSummary& e, const char* format) {
 void print_header() {
   std::cout << "| scene | arith | coverage disagreements (unexplained) | holes | depth error, codes: max / mean "
                "| normal error, °: max / mean | intensity error, codes: max / mean | pixels changed from double "
-               "| Newton failures | cap hits | FP11 overflows / underflows | host time, s |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "| another surface shows | Newton failures | Newton iterations | cap hits | FP11 overflows / underflows "
+               "| host time, s | emulated 1976 time |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void print_row(const std::string& scene, const ModeAccuracy& m) {
-  std::printf("| %s | %s | %d (%d) | %d | %s | %s | %s | %d | %llu | %llu | %llu / %llu | %.2f |\n", scene.c_str(),
+  std::printf("| %s | %s | %d (%d) | %d | %s | %s | %s | %d | %d | %llu | %llu | %llu | %llu / %llu | %.2f | %s |\n",
+              scene.c_str(),
               arithmetic_name(m.arith).c_str(), m.coverage_disagreements, m.unexplained, m.holes,
               cell(m.depth_codes, "%.3f / %.3f").c_str(), cell(m.normal_degrees, "%.2g / %.2g").c_str(),
-              cell(m.intensity_codes, "%.1f / %.2f").c_str(), m.changed_from_double,
-              static_cast<unsigned long long>(m.newton_failures), static_cast<unsigned long long>(m.capped),
+              cell(m.intensity_codes, "%.1f / %.2f").c_str(), m.changed_from_double, m.wrong_surface,
+              static_cast<unsigned long long>(m.newton_failures), static_cast<unsigned long long>(m.newton_iterations),
+              static_cast<unsigned long long>(m.capped),
               static_cast<unsigned long long>(m.arithmetic.overflows),
-              static_cast<unsigned long long>(m.arithmetic.underflows), m.host_seconds);
+              static_cast<unsigned long long>(m.arithmetic.underflows), m.host_seconds,
+              format_duration(m.emulated_seconds).c_str());
   std::fflush(stdout);
 }
 
@@ -73,6 +79,10 @@ void run_accuracy(const AccuracyOptions& o) {
       ModeAccuracy m = a == Arithmetic::double_precision ? double_mode : measure_mode(reference, a);
       m.changed_from_double = changed(m, double_mode);
       print_row(scene_label(name), m);
+      if (o.verbose)
+        for (const std::string& p : m.wrong_surface_pixels)
+          std::cerr << "fb76 accuracy: " << scene_label(name) << ", " << arithmetic_name(a) << ": another surface at " << p
+                    << '\n';
       if (!o.out.empty() && a != Arithmetic::double_precision)
         write_error_picture(m, double_mode, o.scale,
                             std::filesystem::path(o.out) / (scene_label(name) + "-" + arithmetic_name(a) + "-error.png"),
@@ -97,6 +107,7 @@ void add_accuracy_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--font", o->font, "TrueType font of the pictures' text")->capture_default_str();
+  cmd->add_flag("--verbose", o->verbose, "List the pixels where another surface shows than the reference's");
   cmd->callback([o] { run_accuracy(*o); });
 }
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "emu/band_scheduler.hpp"
@@ -89,6 +88,7 @@ ModeAccuracy measure_mode(const ReferencePicture& reference, Arithmetic arith) {
   m.depth_lsb = job.depth.lsb();
   m.newton_failures = job.stats.subdivision.newton_failures;
   m.capped = job.stats.subdivision.capped;
+  m.newton_iterations = job.stats.subdivision.newton_iterations;
   m.splits = job.stats.subdivision.splits;
   m.arithmetic = job.stats.arithmetic;
   m.host_seconds = job.stats.wall_seconds;
@@ -113,13 +113,16 @@ ModeAccuracy measure_mode(const ReferencePicture& reference, Arithmetic arith) {
       if (!hit || !ours || !stored[i]) continue;
       const double true_code = (hit->eye_depth - job.depth.near) / m.depth_lsb;
       const double depth_error = std::abs(m.film.depth[i] - true_code);
-      m.depth_codes.add(depth_error);
       if (depth_error > kWrongSurface) {
         ++m.wrong_surface;
-        if (std::getenv("FB76_ACCURACY_DEBUG"))
-          std::fprintf(stderr, "wrong surface at %d %d: %d vs %.1f, u %.6f v %.6f patch %zu; ref u %.6f v %.6f patch %zu\n", x, y,
-                       m.film.depth[i], true_code, stored[i]->u, stored[i]->v, stored[i]->patch, hit->u, hit->v, hit->patch);
+        char note[200];
+        std::snprintf(note, sizeof note, "pixel (%d, %d): code %d, the reference's %.1f; patch %zu at (%.6f, %.6f), "
+                      "the reference's patch %zu at (%.6f, %.6f)", x, y, m.film.depth[i], true_code, stored[i]->patch,
+                      stored[i]->u, stored[i]->v, hit->patch, hit->u, hit->v);
+        m.wrong_surface_pixels.emplace_back(note);
       }
+      if (depth_error > kWrongSurface) continue;  // counted apart: its errors are not the arithmetic's
+      m.depth_codes.add(depth_error);
       m.normal_degrees.add(angle_degrees(stored[i]->normal, hit->normal));
       if (const auto want = reference_intensity(scene, projection, owner, patch, *hit))
         m.intensity_codes.add(std::abs(m.film.intensity[i] - std::clamp(*want, 0.0, 1.0) * IntensityWord::max_code));

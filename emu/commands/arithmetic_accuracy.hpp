@@ -45,12 +45,14 @@ struct ModeAccuracy {
   int coverage_disagreements = 0;  // pixels written by exactly one of the mode and the reference
   int unexplained = 0;             // ... where the reference is sure of its answer (±0.1 pixel)
   int holes = 0;                   // unwritten, covered by the reference, all 8 neighbours written
+  int wrong_surface = 0;           // depth over kWrongSurface codes off: another surface shows
+  std::vector<std::string> wrong_surface_pixels;  // where, and what shows there
+  // Where the same surface shows as in the reference:
   ErrorSummary depth_codes;        // stored code vs the reference's unrounded code
-  int wrong_surface = 0;           // ... more than kWrongSurface codes off: another surface shows
   ErrorSummary normal_degrees;     // the shading's normal vs the reference's
   ErrorSummary intensity_codes;    // stored word vs the lighting model at the reference's point
   int changed_from_double = 0;     // pixels whose depth or intensity word differ from double's
-  std::uint64_t newton_failures = 0, capped = 0, splits = 0;
+  std::uint64_t newton_failures = 0, newton_iterations = 0, capped = 0, splits = 0;
   Fp11Errors arithmetic;
   double host_seconds = 0;
   double emulated_seconds = 0;

@@ -1,5 +1,8 @@
 #include "emu/commands/depth_study_command.hpp"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +12,8 @@
 #include <vector>
 
 #include "emu/commands/depth_study.hpp"
+#include "emu/commands/plot.hpp"
+#include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_export.hpp"
 
 namespace fb76 {
@@ -17,6 +22,7 @@ namespace {
 
 struct DepthStudyOptions {
   std::string out;
+  std::string font = kDefaultFont;
 };
 
 struct StudyRange {
@@ -54,13 +60,21 @@ void print_study() {
   }
 }
 
+constexpr int kGap = 4, kLeft = 150, kTop = 40;  // the tiles' spacing, the labels' margins
+
+void label(OIIO::ImageBuf& image, int x, int y, const std::string& s, const std::string& font) {
+  const float ink[3] = {0, 0, 0};
+  if (!OIIO::ImageBufAlgo::render_text(image, x, y, s, 13, font, ink))
+    throw FileError("cannot draw the study picture's text with the font " + font + ": " + image.geterror());
+}
+
 // Rows: the ranges; columns: the formats; white where the nearer surface shows at half a code
 // of the 16-bit linear word, red where the farther one does.
-void write_study_picture(const std::filesystem::path& png) {
-  constexpr int gap = 4;
-  const int width = static_cast<int>(kFormats.size()) * (kStudyWidth + gap) - gap;
-  const int height = static_cast<int>(kRanges.size()) * (kStudyHeight + gap) - gap;
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3, 40);
+void write_study_picture(const std::filesystem::path& png, const std::string& font) {
+  constexpr int gap = kGap;
+  const int width = kLeft + static_cast<int>(kFormats.size()) * (kStudyWidth + gap) - gap;
+  const int height = kTop + static_cast<int>(kRanges.size()) * (kStudyHeight + gap) - gap;
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3, 255);
   for (std::size_t row = 0; row < kRanges.size(); ++row) {
     const DepthMapping& range = kRanges[row].range;
     const double delta = theoretical_delta(DepthFormat::linear16, range, 0) / 2;
@@ -71,13 +85,29 @@ void write_study_picture(const std::filesystem::path& png) {
           const std::size_t i = static_cast<std::size_t>(y) * kStudyWidth + x;
           if (std::isnan(pair.farther[i]) || std::isnan(pair.nearer[i])) continue;
           const bool shown = depth_code(kFormats[col], range, pair.nearer[i]) < depth_code(kFormats[col], range, pair.farther[i]);
-          const int px = static_cast<int>(col) * (kStudyWidth + gap) + x, py = static_cast<int>(row) * (kStudyHeight + gap) + y;
+          const int px = kLeft + static_cast<int>(col) * (kStudyWidth + gap) + x;
+          const int py = kTop + static_cast<int>(row) * (kStudyHeight + gap) + y;
           const std::size_t o = (static_cast<std::size_t>(py) * width + px) * 3;
           rgb[o] = 255;
           rgb[o + 1] = shown ? 255 : 40;
           rgb[o + 2] = shown ? 255 : 40;
         }
   }
+  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
+  OIIO::ImageBuf labelled(image.spec());
+  labelled.copy_pixels(image);
+  const std::array<const char*, 4> heads{"16-bit linear", "24-bit linear", "32-bit linear", "16-bit 1/z"};
+  for (std::size_t col = 0; col < heads.size(); ++col)
+    label(labelled, kLeft + static_cast<int>(col) * (kStudyWidth + gap) + 4, kTop - 10, heads[col], font);
+  label(labelled, 4, 16, "red: the farther surface shows", font);
+  for (std::size_t row = 0; row < kRanges.size(); ++row) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%g - %g", kRanges[row].range.near, kRanges[row].range.far);
+    const int y = kTop + static_cast<int>(row) * (kStudyHeight + gap);
+    label(labelled, 4, y + 24, kRanges[row].name, font);
+    label(labelled, 4, y + 42, range, font);
+  }
+  labelled.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, rgb.data());
   export_png8(png, width, height, 3, rgb);
 }
 
@@ -88,11 +118,12 @@ void add_depth_study_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "depth-study", "Measure the smallest distance between two surfaces each depth word resolves, against theory");
   cmd->add_option("--out", o->out, "Folder for the picture depth-study.png (none without it)");
+  cmd->add_option("--font", o->font, "TrueType font of the picture's text")->capture_default_str();
   cmd->callback([o] {
     print_study();
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
-      write_study_picture(std::filesystem::path(o->out) / "depth-study.png");
+      write_study_picture(std::filesystem::path(o->out) / "depth-study.png", o->font);
     }
   });
 }

@@ -5,6 +5,7 @@ add_executable(fb76_tests
   emu/address_map_test.cpp
   emu/band_scheduler_test.cpp
   emu/clock_test.cpp
+  emu/commands/arithmetic_commands_test.cpp
   emu/commands/cli_outputs_test.cpp
   emu/commands/cli_test.cpp
   emu/commands/console_commands_test.cpp

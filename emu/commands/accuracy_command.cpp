@@ -37,19 +37,19 @@ std::string cell(const ErrorSummary& e, const char* format) {
 }
 
 void print_header() {
-  std::cout << "| scene | arith | coverage disagreements (unexplained) | holes | depth error, codes: max / mean "
-               "| normal error, °: max / mean | intensity error, codes: max / mean | pixels changed from double "
-               "| another surface shows | Newton failures | Newton iterations | cap hits | FP11 overflows / underflows "
+  std::cout << "| scene | arith | coverage disagreements (unexplained) | holes | another surface shows "
+               "| depth error, codes: max / mean | normal error, °: max / mean | intensity error, codes: max / mean "
+               "| pixels changed from double | Newton failures | Newton iterations | cap hits | FP11 overflows / underflows "
                "| host time, s | emulated 1976 time |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void print_row(const std::string& scene, const ModeAccuracy& m) {
-  std::printf("| %s | %s | %d (%d) | %d | %s | %s | %s | %d | %d | %llu | %llu | %llu | %llu / %llu | %.2f | %s |\n",
+  std::printf("| %s | %s | %d (%d) | %d | %d | %s | %s | %s | %d | %llu | %llu | %llu | %llu / %llu | %.2f | %s |\n",
               scene.c_str(),
-              arithmetic_name(m.arith).c_str(), m.coverage_disagreements, m.unexplained, m.holes,
+              arithmetic_name(m.arith).c_str(), m.coverage_disagreements, m.unexplained, m.holes, m.wrong_surface,
               cell(m.depth_codes, "%.3f / %.3f").c_str(), cell(m.normal_degrees, "%.2g / %.2g").c_str(),
-              cell(m.intensity_codes, "%.1f / %.2f").c_str(), m.changed_from_double, m.wrong_surface,
+              cell(m.intensity_codes, "%.1f / %.2f").c_str(), m.changed_from_double,
               static_cast<unsigned long long>(m.newton_failures), static_cast<unsigned long long>(m.newton_iterations),
               static_cast<unsigned long long>(m.capped),
               static_cast<unsigned long long>(m.arithmetic.overflows),

@@ -63,7 +63,7 @@ TEST_F(SceneErrors, UnknownKeysNameTheLineAndTheValidKeys) {
             "5: unknown key 'colour' in [[object]] number 1: expected one of exponent, glossiness, "
             "patches, reflectivity, rotate, scale, shade, texture, translate");
   EXPECT_EQ(error_of(camera + object + "[lights]\n"),
-            "5: unknown key 'lights' in the scene: expected one of camera, environment, light, object");
+            "5: unknown key 'lights' in the scene: expected one of camera, environment, light, object, render");
 }
 
 TEST_F(SceneErrors, WrongTypesAndRangesNameTheLine) {

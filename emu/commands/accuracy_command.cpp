@@ -10,14 +10,13 @@
 #include "emu/commands/arithmetic_accuracy.hpp"
 #include "emu/clock.hpp"
 #include "emu/commands/plot.hpp"
-#include "renderer/scene_reader.hpp"
 
 namespace fb76 {
 
 namespace {
 
 struct AccuracyOptions {
-  std::vector<std::string> scenes{"fixtures/scenes/teapot.toml", "shared-edge"};
+  std::vector<std::string> scenes{"fixtures/scenes/teapot.toml", "shared-edge", "floor"};
   std::vector<std::string> arith{"double", "float", "fp11", "fp11-chop"};
   std::string out;
   double scale = 4;  // codes at either end of the error pictures' colour bar
@@ -26,7 +25,7 @@ struct AccuracyOptions {
 };
 
 std::string scene_label(const std::string& scene) {
-  return scene == "shared-edge" ? scene : std::filesystem::path(scene).stem().string();
+  return scene == "shared-edge" || scene == "floor" ? scene : std::filesystem::path(scene).stem().string();
 }
 
 std::string cell(const ErrorSummary& e, const char* format) {
@@ -71,7 +70,7 @@ void run_accuracy(const AccuracyOptions& o) {
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
   print_header();
   for (const std::string& name : o.scenes) {
-    const Scene scene = name == "shared-edge" ? shared_edge_scene() : read_scene(name);
+    const Scene scene = accuracy_scene(name);
     std::cerr << "fb76 accuracy: tracing the reference of " << name << '\n';
     const ReferencePicture reference(scene, 512, 512);
     const ModeAccuracy double_mode = measure_mode(reference, Arithmetic::double_precision);
@@ -97,7 +96,7 @@ void add_accuracy_command(CLI::App& app) {
   auto o = std::make_shared<AccuracyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "accuracy", "Measure each arithmetic mode against the independent double-precision reference");
-  cmd->add_option("scenes", o->scenes, "Scene files, or shared-edge")->capture_default_str();
+  cmd->add_option("scenes", o->scenes, "Scene files, or shared-edge, floor")->capture_default_str();
   cmd->add_option("--arith", o->arith, std::string("Arithmetic modes to measure: ") + kArithmeticNames)
       ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}))
       ->delimiter(',')

@@ -11,6 +11,7 @@
 #include "emu/band_scheduler.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_export.hpp"
+#include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 #include "renderer/shading.hpp"
 
@@ -223,6 +224,26 @@ Scene shared_edge_scene(double extent) {
   s.far = 15;
   s.objects.push_back(SceneObject{"shared edge", {left, right}, 0.8, nullptr});
   return s;
+}
+
+Scene floor_scene() {
+  Scene s;
+  s.camera.eye = Vec3(0.3, 0, 1);
+  s.camera.look_at = Vec3(0.3, 10, 0.2);
+  s.camera.up = Vec3(0, 0, 1);
+  s.camera.fov_degrees = 60;
+  s.light = Light{Vec3(0, 0, 1), 0.1};
+  BezierPatch floor;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) floor.p[4 * i + j] = Vec3(-6 + 12 * i / 3.0, -8 + 30 * j / 3.0, 0);
+  s.objects.push_back(SceneObject{"floor", {floor}, 0.8, nullptr});
+  return s;
+}
+
+Scene accuracy_scene(const std::string& name) {
+  if (name == "shared-edge") return shared_edge_scene();
+  if (name == "floor") return floor_scene();
+  return read_scene(name);
 }
 
 }  // namespace fb76

@@ -74,4 +74,11 @@ void write_error_picture(const ModeAccuracy& mode, const ModeAccuracy& double_mo
 // `extent` scales it about the picture's top-left corner (1: 320 by 320 pixels).
 Scene shared_edge_scene(double extent = 1);
 
+// A floor reaching from behind the eye to far in front (as in tests/renderer/subdivision_test.cpp):
+// the near plane clips it and the pieces reaching behind the eye are split by W.
+Scene floor_scene();
+
+// A built-in scene by name (shared-edge, floor), or a scene file.
+Scene accuracy_scene(const std::string& name);
+
 }  // namespace fb76

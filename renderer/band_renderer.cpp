@@ -6,6 +6,7 @@
 
 #include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
+#include "renderer/subdivision_in.hpp"
 #include "renderer/texture_footprint.hpp"
 #include "renderer/work_bound.hpp"
 
@@ -222,11 +223,11 @@ void render_band(const ScreenScene& scene, const BandLayout& layout, int band, F
     const std::uint64_t visits_before = stats.subdivision.visits;
     const SurfaceTexture* texture = patch.object->texture.get();
     if (texture && texture->filter() == FilterKind::catmull) {
-      subdivide_into_leaves(patch.screen, window, clip, allowance, stats.subdivision,
-                            [&](const Leaf& leaf) { catmull.store(patch, leaf); });
+      subdivide_into_leaves_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision,
+                               stats.arithmetic, [&](const Leaf& leaf) { catmull.store(patch, leaf); });
     } else {
-      subdivide(patch.screen, window, clip, allowance, stats.subdivision,
-                [&](const Fragment& f) { store.store(index, f); });
+      subdivide_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision, stats.arithmetic,
+                   [&](const Fragment& f) { store.store(index, f); });
     }
     stats.visit_pool_used += pool_drawn(stats.subdivision.visits - visits_before);
   }

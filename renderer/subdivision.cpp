@@ -11,8 +11,16 @@
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
+FB76_ARITH_BEGIN  // the mode's namespace when compiled per arithmetic mode (real.hpp)
 
 namespace {
+
+// Unqualified below, so that a mode's number type finds its own (argument-dependent lookup).
+using glm::dot;
+using glm::length;
+using std::abs;
+using std::ceil;
+using std::floor;
 
 // A piece of the patch: its own net and the square of patch parameters it stands for.
 struct Piece {
@@ -104,7 +112,7 @@ Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
   for (int k = 0; k < 4; ++k)
     for (int m = 0; m < 3; ++m) {
       const Vec2 d = s[k * across + (m + 1) * along] - s[k * across + m * along];
-      length += std::abs(d.x) + std::abs(d.y);
+      length += abs(d.x) + abs(d.y);
     }
   return length;
 }
@@ -113,8 +121,8 @@ Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
 Real w_variation(const ScreenPatch& n, Axis axis) {
   Real v = 0;
   for (int k = 0; k < 4; ++k)
-    v = std::max(v, axis == Axis::u ? std::abs(at(n, 3, k).w - at(n, 0, k).w)
-                                    : std::abs(at(n, k, 3).w - at(n, k, 0).w));
+    v = std::max(v, axis == Axis::u ? abs(at(n, 3, k).w - at(n, 0, k).w)
+                                    : abs(at(n, k, 3).w - at(n, k, 0).w));
   return v;
 }
 
@@ -126,7 +134,7 @@ constexpr FloatOps kPlaneTestOps{.add = 5, .mul = 4};
 bool all_outside(const ScreenPatch& n, const Vec4& a, Real b, FloatOps& tally) {
   for (const Vec4& q : n.p) {
     tally += kPlaneTestOps;
-    if (glm::dot(a, q) + b >= 0) return false;
+    if (dot(a, q) + b >= 0) return false;
   }
   return true;
 }
@@ -180,9 +188,9 @@ bool in_unit_square(Real s, Real t, Real margin) {
 // nearly affine, so this converges in two or three steps, and a first step that lands well
 // outside the leaf means the centre belongs to a neighbour. Near a fold of the image (a
 // silhouette, `folds`) convergence slows to linear, but kNewtonSteps halvings still reach
-// kConverged; a centre that Newton cannot bring within kConverged pixels is not covered (a point
-// a little short of it may lie just beyond the silhouette, where the surface does not reach).
-// What is left inside the leaf is counted as a failure.
+// kConverged (below); a centre that Newton cannot bring within kConverged pixels is not covered
+// (a point a little short of it may lie just beyond the silhouette, where the surface does not
+// reach). What is left inside the leaf is counted as a failure.
 // Of each Newton iteration after the evaluation and W's sign: 1/W, the screen point, the residual
 // and its test; of a step: the two screen derivatives, the determinant and its test, then the
 // update and the tests of where it landed (four compares a square).
@@ -193,15 +201,19 @@ constexpr FloatOps kSquareTestOps = ops::compares(4);
 // The edge margins: two lengths (L1) of the screen derivatives and two divisions.
 constexpr FloatOps kEdgeMarginOps{.add = 4, .div = 2};
 
-constexpr Real kConverged = 1e-9;  // pixels
+// Newton's goal on screen, in pixels: 10^-9 in double precision; in a shorter number (float, the
+// FP11's F_floating) what its arithmetic can reach, a few units in the last place of a coordinate
+// of the picture's size (2^13 epsilon: 10^-3 pixel with 24 bits).
+const Real kConverged = std::max(Real(1e-9), std::numeric_limits<Real>::epsilon() * Real(8192));
 
 // How far outside its parameter square a leaf still owns a solution: the parameter distance that
 // kConverged pixels make on screen along each axis (so that a centre on an edge shared with a
-// neighbour belongs to both, whatever the leaf's size), and never more than kMaxEdge.
+// neighbour belongs to both, whatever the leaf's size), and never more than kMaxEdge (10^-6 of
+// the leaf in double precision; 1 % in a shorter number, whose solutions are that uncertain).
 Vec2 edge_margin(const Vec2& ds, const Vec2& dt) {
-  constexpr Real kMaxEdge = 1e-6;
-  const auto margin = [](const Vec2& d) {
-    const Real speed = std::abs(d.x) + std::abs(d.y);  // pixels per unit of the parameter
+  const Real kMaxEdge = std::min(Real(0.01), kConverged * Real(1000));
+  const auto margin = [&kMaxEdge](const Vec2& d) {
+    const Real speed = abs(d.x) + abs(d.y);  // pixels per unit of the parameter
     return speed * kMaxEdge > kConverged ? kConverged / speed : kMaxEdge;
   };
   return Vec2(margin(ds), margin(dt));
@@ -221,7 +233,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
     const Vec2 f = screen - c;
-    residual = std::max(std::abs(f.x), std::abs(f.y));
+    residual = std::max(abs(f.x), abs(f.y));
     depth = p.q.z;
     if (residual < kConverged) break;
     // d(X/W) = (dX - (X/W) dW) / W
@@ -229,7 +241,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     const Real det = ds.x * dt.y - ds.y * dt.x;
     counts.ops += kDerivativeOps;
-    if (!(std::abs(det) > 0)) break;
+    if (!(abs(det) > 0)) break;
     next = at - Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
     counts.ops += kUpdateOps + kSquareTestOps;
     if (!in_unit_square(next.x, next.y, 3)) return Solve::outside;  // another leaf's point
@@ -342,10 +354,10 @@ class Subdivider {
 
   // No pixel centre of the window lies in the screen box: the piece cannot cover one.
   bool holds_no_centre(const ScreenBounds& b) const {
-    const Real x_first = std::max<Real>(window_.x_begin, std::ceil(b.x_min - Real(0.5)));
-    const Real x_last = std::min<Real>(window_.x_end - 1, std::floor(b.x_max - Real(0.5)));
-    const Real y_first = std::max<Real>(window_.y_begin, std::ceil(b.y_min - Real(0.5)));
-    const Real y_last = std::min<Real>(window_.y_end - 1, std::floor(b.y_max - Real(0.5)));
+    const Real x_first = std::max<Real>(window_.x_begin, ceil(b.x_min - Real(0.5)));
+    const Real x_last = std::min<Real>(window_.x_end - 1, floor(b.x_max - Real(0.5)));
+    const Real y_first = std::max<Real>(window_.y_begin, ceil(b.y_min - Real(0.5)));
+    const Real y_last = std::min<Real>(window_.y_end - 1, floor(b.y_max - Real(0.5)));
     return x_first > x_last || y_first > y_last;
   }
 
@@ -378,10 +390,10 @@ class Subdivider {
   }
 
   void cover_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen) {
-    const int x_first = std::max(window_.x_begin, static_cast<int>(std::ceil(b.x_min - 0.5)));
-    const int x_last = std::min(window_.x_end - 1, static_cast<int>(std::floor(b.x_max - 0.5)));
-    const int y_first = std::max(window_.y_begin, static_cast<int>(std::ceil(b.y_min - 0.5)));
-    const int y_last = std::min(window_.y_end - 1, static_cast<int>(std::floor(b.y_max - 0.5)));
+    const int x_first = std::max(window_.x_begin, static_cast<int>(ceil(b.x_min - 0.5)));
+    const int x_last = std::min(window_.x_end - 1, static_cast<int>(floor(b.x_max - 0.5)));
+    const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
+    const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
     counts_.ops += kCentreRangeOps;
     if (x_first > x_last || y_first > y_last) return;
     // Where the image of the leaf may fold over itself (a silhouette runs through it), one
@@ -432,7 +444,7 @@ class Subdivider {
     counts_.ops += kEmitLeafOps;
     if (!(middle.q.w > 0)) return;
     const Vec2 c(middle.q.x / middle.q.w, middle.q.y / middle.q.w);
-    const int x = static_cast<int>(std::floor(c.x)), y = static_cast<int>(std::floor(c.y));
+    const int x = static_cast<int>(floor(c.x)), y = static_cast<int>(floor(c.y));
     if (x < window_.x_begin || x >= window_.x_end || y < window_.y_begin || y >= window_.y_end) return;
     if (middle.q.z < clip_.near || middle.q.z > clip_.far) {
       ++counts_.clipped;
@@ -440,7 +452,7 @@ class Subdivider {
     }
     // The corners in order round the leaf: (0, 0), (0, 1), (1, 1), (1, 0).
     const Vec2 a = screen[0], b = screen[3], d = screen[15], e = screen[12];
-    const Real area = std::abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
+    const Real area = abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
                                (e.x * a.y - a.x * e.y)) / 2;
     Real lo = piece.net.p[0].z, hi = lo;
     for (const Vec4& q : piece.net.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
@@ -473,18 +485,14 @@ class Subdivider {
 
 }  // namespace
 
-std::uint64_t default_visits(const PixelWindow& window) {
-  return visit_allowance(visit_pool(window.x_end - window.x_begin, window.y_end - window.y_begin), 0);
+void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit) {
+  Subdivider(window, clip, counts, emit).run(patch, max_visits);
 }
 
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit) {
-  subdivide(patch, window, clip, default_visits(window), counts, emit);
-}
-
-void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit) {
-  Subdivider(window, clip, counts, emit).run(patch, max_visits);
+  subdivide(patch, window, clip, ::fb76::default_visits(window), counts, emit);
 }
 
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
@@ -493,4 +501,5 @@ void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, 
   Subdivider(window, clip, counts, none, &emit).run(patch, max_visits);
 }
 
+FB76_ARITH_END
 }  // namespace fb76

@@ -17,6 +17,7 @@
 
 #include "renderer/float_ops.hpp"
 #include "renderer/real.hpp"
+#include "renderer/work_bound.hpp"
 
 namespace fb76 {
 
@@ -72,7 +73,9 @@ using FragmentSink = std::function<void(const Fragment&)>;
 
 // At most `max_visits` pieces are looked at (renderer/work_bound.hpp); the rest are counted as
 // `bounded`. The default is what one patch may have in a picture of the window's size.
-std::uint64_t default_visits(const PixelWindow& window);
+inline std::uint64_t default_visits(const PixelWindow& window) {
+  return visit_allowance(visit_pool(window.x_end - window.x_begin, window.y_end - window.y_begin), 0);
+}
 
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit);

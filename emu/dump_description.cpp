@@ -45,9 +45,10 @@ std::filesystem::path description_path(const std::filesystem::path& dump) {
   return dump.string() + ".toml";
 }
 
-std::string dump_description_text(const DumpDescription& d, const std::filesystem::path& dump) {
+std::string dump_description_text(const DumpDescription& d, const std::filesystem::path& dump,
+                                  const std::string& writer) {
   std::ostringstream file;
-  file << "# What " << dump.filename().string() << " holds (written by fb76 render --dump)\n"
+  file << "# What " << dump.filename().string() << " holds (written by " << writer << ")\n"
        << "layout = \"" << d.layout << "\"\n"
        << "contents = \"" << (d.contents == MemoryContents::planes ? "planes" : "display") << "\"\n"
        << "band = " << d.band << "\n";
@@ -56,8 +57,8 @@ std::string dump_description_text(const DumpDescription& d, const std::filesyste
   return file.str();
 }
 
-void save_dump_description(const DumpDescription& d, const std::filesystem::path& dump) {
-  write_output(description_path(dump), "the dump's description", dump_description_text(d, dump));
+void save_dump_description(const DumpDescription& d, const std::filesystem::path& dump, const std::string& writer) {
+  write_output(description_path(dump), "the dump's description", dump_description_text(d, dump, writer));
 }
 
 std::optional<DumpDescription> load_dump_description(const std::filesystem::path& dump) {
@@ -87,6 +88,11 @@ std::optional<DumpDescription> load_dump_description(const std::filesystem::path
     if (!band || *band < 0) throw InputError(path, line_of("band"), "band must be a whole number from 0");
     d.band = *band;
   }
+  const BandLayout layout = *layout_named(d.layout);
+  if (d.band >= layout.band_count())
+    throw InputError(path, line_of(t.contains("band") ? "band" : "layout"),
+                     "band " + std::to_string(d.band) + " does not exist: the " + d.layout + " layout has bands 0 to " +
+                         std::to_string(layout.band_count() - 1));
   check_ranges(t, address_map(*layout_named(d.layout), d.contents), path);
   const auto near = t["near"].value<double>(), far = t["far"].value<double>();
   if (near && far && *far > *near) d.depth = DepthMapping{*near, *far};

@@ -22,8 +22,11 @@ struct DumpDescription {
 // DUMP.toml: the dump's name with .toml appended.
 std::filesystem::path description_path(const std::filesystem::path& dump);
 // The description's text, and the description written as a run's only output (FileError).
-std::string dump_description_text(const DumpDescription& d, const std::filesystem::path& dump);
-void save_dump_description(const DumpDescription& d, const std::filesystem::path& dump);
+// `writer` is the command that wrote the dump, named in the text's first line.
+std::string dump_description_text(const DumpDescription& d, const std::filesystem::path& dump,
+                                  const std::string& writer = "fb76 render --dump");
+void save_dump_description(const DumpDescription& d, const std::filesystem::path& dump,
+                           const std::string& writer = "fb76 render --dump");
 // nullopt when there is no description beside the dump; InputError when it is malformed.
 std::optional<DumpDescription> load_dump_description(const std::filesystem::path& dump);
 

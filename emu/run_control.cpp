@@ -25,15 +25,38 @@ void RunControl::set_time_source(std::function<double()> real_seconds) {
   pace_restart_ = true;
 }
 
+void RunControl::set_on_halt(std::function<void()> wake) {
+  std::lock_guard lock(on_halt_mutex_);
+  on_halt_ = std::move(wake);
+}
+
+void RunControl::notify_halt() {
+  std::lock_guard lock(on_halt_mutex_);
+  if (on_halt_) on_halt_();
+}
+
 void RunControl::update_attention() {
-  attention_.store(stop_requested_ || state_ == RunState::paused || rate_ > 0 || pace_1976_ > 0 ||
+  attention_.store(!met_render_thread_ || stop_requested_ || state_ == RunState::paused || rate_ > 0 || pace_1976_ > 0 ||
                        pause_after_writes_ != UINT64_MAX || !watches_.empty() || break_seconds_,
                    std::memory_order_release);
 }
 
+// A write the render thread has already let through (past its check, not yet landed) must land
+// before pause() returns, so it waits for the halt; a paced render thread is woken to take it.
 void RunControl::pause() {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   if (state_ == RunState::running) pause_with(Stop::Kind::viewer);
+  wake_.notify_all();
+  wake_.wait(lock, [this] {
+    return !met_render_thread_ || halted_ || state_ != RunState::paused || stop_requested_;
+  });
+}
+
+// The render thread's first slow path: from here on a write may be in flight.
+void RunControl::met_render_thread() {
+  if (met_render_thread_) return;
+  met_render_thread_ = true;
+  update_attention();
 }
 
 void RunControl::pause_with(Stop::Kind why) {
@@ -160,6 +183,25 @@ void RunControl::stop() {
   wake_.notify_all();
 }
 
+void RunControl::restart() {
+  {
+    std::lock_guard lock(mutex_);
+    state_ = RunState::running;
+    pause_kind_ = Stop::Kind::viewer;
+    halted_ = held_by_pace_ = stop_requested_ = false;
+    pause_after_writes_ = UINT64_MAX;
+    pause_at_next_patch_ = false;
+    pace_restart_ = true;
+    met_render_thread_ = false;
+    error_.clear();
+    band_.store(-1, relaxed);
+    patch_.store(-1, relaxed);
+    writes_.store(0, relaxed);
+    emulated_.store(0, relaxed);
+    update_attention();
+  }
+}
+
 RunControl::Snapshot RunControl::snapshot() const {
   Snapshot s;
   {
@@ -207,6 +249,7 @@ void RunControl::before_write(ByteAddress address, std::uint16_t old_word, std::
   const std::uint64_t n = writes_.load(relaxed);
   if (attention_.load(std::memory_order_acquire)) {
     std::unique_lock lock(mutex_);
+    met_render_thread();
     const double now = publish_time();
     Stop where = here();
     where.at_write = true, where.address = address, where.old_word = old_word, where.new_word = new_word;
@@ -254,6 +297,10 @@ void RunControl::wait_while_paused(std::unique_lock<std::mutex>& lock, const Sto
     stop_.kind = pause_kind_;
     stop_.sequence = sequence;
     halted_ = true;
+    wake_.notify_all();  // a pause() waiting for the halt
+    lock.unlock();
+    notify_halt();
+    lock.lock();
     wake_.wait(lock, [this] { return state_ != RunState::paused || stop_requested_; });
     halted_ = false;
   }
@@ -306,6 +353,7 @@ void RunControl::before_band(int band) {
 void RunControl::before_patch(std::size_t patch) {
   patch_.store(static_cast<std::int64_t>(patch), relaxed);
   std::unique_lock lock(mutex_);
+  met_render_thread();
   const double now = publish_time();
   Stop where = here();
   if (pause_at_next_patch_) {
@@ -321,10 +369,14 @@ void RunControl::before_patch(std::size_t patch) {
 }
 
 void RunControl::finish(RunState how, const std::string& error) {
-  std::lock_guard lock(mutex_);
-  state_ = how;
-  error_ = error;
-  update_attention();
+  {
+    std::lock_guard lock(mutex_);
+    state_ = how;
+    error_ = error;
+    update_attention();
+  }
+  wake_.notify_all();  // a pause() waiting for a halt that will not come
+  notify_halt();
 }
 
 }  // namespace fb76

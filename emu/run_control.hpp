@@ -86,8 +86,15 @@ class RunControl : public BusMonitor {
   // injects a fake one.
   void set_clock(std::function<double()> emulated_seconds);
   void set_time_source(std::function<double()> real_seconds);
+  // Called (on the render thread, without this object's lock) whenever the machine comes to a
+  // halt or its render ends, so that a viewer blocked waiting for events can wake and redraw.
+  // Clear it (nullptr) before whatever it calls goes away.
+  void set_on_halt(std::function<void()> wake);
 
   // The viewer's side.
+  // Pauses the machine and returns once no further bus cycle can happen: the render thread is
+  // held at a halt (at its next word write or patch start), or the render is over, or it has
+  // not met the run control yet (its first write will halt).
   void pause();
   void resume();
   void toggle_pause();
@@ -102,6 +109,9 @@ class RunControl : public BusMonitor {
   void break_at_time(double emulated_seconds);  // pause once emulated time >= it; needs a clock
   void clear_time_break();
   void stop();  // the render thread throws RenderStopped at its next write
+  // For a new render of the same machine (a reload), once the last render thread has ended:
+  // running, no writes, no halt; the watches, the pace and a time break stay.
+  void restart();
   Snapshot snapshot() const;
 
   // The render thread's side.
@@ -121,13 +131,20 @@ class RunControl : public BusMonitor {
   double publish_time();
   Stop here() const;
   void update_attention();
+  void met_render_thread();
+  void notify_halt();
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   // Read without the lock on every write: true when the slow path must be taken.
-  std::atomic<bool> attention_{false};
+  std::atomic<bool> attention_{true};
   std::function<double()> clock_;  // called on the render thread only
   std::function<double()> real_seconds_;
+  std::mutex on_halt_mutex_;
+  std::function<void()> on_halt_;
+  // Set (under the lock) once the render thread has taken the slow path of a hook: until then
+  // no write has happened, and the fast path is closed to it (attention_ starts true).
+  bool met_render_thread_ = false;
 
   RunState state_ = RunState::running;
   Stop::Kind pause_kind_ = Stop::Kind::viewer;  // why the state became paused

@@ -19,6 +19,8 @@ add_executable(fb76_tests
   emu/unibus_test.cpp
   emu/viewer/memory_rows_test.cpp
   emu/viewer/pixel_inspector_test.cpp
+  emu/viewer/plane_statistics_test.cpp
+  emu/viewer/reference_comparison_test.cpp
   emu/viewer/view_mapping_test.cpp
   emu/viewer/viewport_test.cpp
   framebuffer/band_layout_test.cpp

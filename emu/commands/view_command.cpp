@@ -1,5 +1,7 @@
 #include "emu/commands/view_command.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,7 +15,9 @@
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
 #include "emu/run_control.hpp"
+#include "emu/viewer/live_render.hpp"
 #include "emu/viewer/viewer_window.hpp"
+#include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
@@ -37,6 +41,8 @@ struct ViewCommandOptions {
   std::optional<double> break_at_time;
   std::optional<int> pace_1976;
   std::optional<std::string> memory;
+  std::optional<std::string> zoom, dock, keys, select, reference, compare;
+  bool decimal = false, no_labels = false;
   ViewerOptions viewer;
   // Parsed and checked against the address map before anything runs.
   std::vector<ByteAddress> watch_addresses;
@@ -71,42 +77,33 @@ void apply_machine_options(const ViewCommandOptions& o, RunControl& control) {
   if (o.pace_1976) control.set_pace_1976(*o.pace_1976);
 }
 
-// A render on a worker thread, shown live.
+// The reference picture, read before the window opens (its errors end the command).
+std::optional<ReferencePicture> reference_of(const ViewCommandOptions& o, const BandLayout& layout) {
+  if (!o.reference) return std::nullopt;
+  try {
+    return load_reference(*o.reference, layout);
+  } catch (const std::exception& e) {
+    throw CommandExit(1, std::string("fb76: --reference: ") + e.what());
+  }
+}
+
+// A render on a worker thread, shown live, reloaded when its files change.
 int view_scene(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(o.layout.value_or("utah"));
-  const Scene scene = read_scene(o.input);
-  for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
   Memory memory(layout.memory_words());
   RunControl control;
-  memory.set_monitor(&control);
-  // The emulated 1976 clock: the job's running counts, handed over when the job starts (on the
-  // render thread, before its first bus cycle) and read by the run control on that thread only.
-  auto live = std::make_shared<std::optional<LiveJob>>();
-  control.set_clock([live] { return *live ? (*live)->emulated_seconds() : 0.0; });
+  LiveRender live(o.input, layout, memory, control);
+  const std::optional<ReferencePicture> reference = reference_of(o, layout);
   apply_machine_options(o, control);
 
   MemoryInfo info;
   info.layout = layout;
   info.live = true;
-  info.depth = tight_depth_range(scene, ScreenProjection(scene.camera, layout.width(), layout.height()));
-
-  std::thread worker([&] {
-    JobHooks hooks;
-    hooks.started = [live](const LiveJob& job) { *live = job; };
-    hooks.before_band = [&control](int band) { control.before_band(band); };
-    hooks.render.before_patch = [&control](std::size_t patch) { control.before_patch(patch); };
-    try {
-      run_job(scene, layout, memory, hooks);
-      control.finish(RunState::finished);
-    } catch (const RenderStopped&) {
-      control.finish(RunState::stopped);
-    } catch (const std::exception& e) {
-      control.finish(RunState::failed, e.what());
-    }
-  });
-  const int status = run_viewer(memory, info, &control, o.viewer);
-  control.stop();  // closing the window mid-render ends the job at its next write
-  worker.join();
+  info.depth = live.depth();
+  info.reference = reference ? &*reference : nullptr;
+  live.start();
+  const int status = run_viewer(memory, info, &control, &live, o.viewer);
+  live.stop();  // closing the window mid-render ends the job at its next write
   const RunControl::Snapshot end = control.snapshot();
   if (end.state == RunState::failed) {
     std::cerr << "fb76: the render failed: " << end.error << '\n';
@@ -124,13 +121,15 @@ int view_dump(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(d.layout);
   Memory memory(layout.memory_words());
   load_memory_image(memory, o.input);
+  const std::optional<ReferencePicture> reference = reference_of(o, layout);
   MemoryInfo info;
+  info.reference = reference ? &*reference : nullptr;
   info.layout = layout;
   info.contents = d.contents;
   info.band = d.band;
   info.depth = d.depth;
   if (!o.viewer.view_chosen) o.viewer.view = d.contents == MemoryContents::display ? View::display : View::intensity;
-  return run_viewer(memory, info, nullptr, o.viewer);
+  return run_viewer(memory, info, nullptr, nullptr, o.viewer);
 }
 
 bool is_scene(const ViewCommandOptions& o) { return std::filesystem::path(o.input).extension() == ".toml"; }
@@ -173,8 +172,74 @@ void parse_addresses(ViewCommandOptions& o) {
     throw CommandExit(2, "fb76: --watch, --watch-range, --break-at-time and --pace-1976 need a render: give a scene (.toml), not a memory image");
 }
 
+// Options that cannot be met together: the window would wait for ever, or nothing would use them.
+void reject_contradictions(const ViewCommandOptions& o) {
+  const bool pauses = o.paused || o.pause_at_write || !o.watch.empty() || !o.watch_range.empty() || o.break_at_time;
+  const char* pausing = "--paused, --pause-at-write, --watch, --watch-range or --break-at-time";
+  const ScreenshotWhen when = !o.viewer.screenshot.empty() && o.viewer.when == ScreenshotWhen::never
+                                  ? ScreenshotWhen::when_done : o.viewer.when;
+  if (when == ScreenshotWhen::when_paused && !is_scene(o))
+    throw CommandExit(2, "fb76: --when-paused: a memory image never pauses; take the screenshot with --after-frames N");
+  if (when == ScreenshotWhen::when_paused && !pauses)
+    throw CommandExit(2, std::string("fb76: --when-paused: nothing would pause the render; add one of ") + pausing +
+                             ", or use --when-done");
+  if (when == ScreenshotWhen::when_done && pauses && is_scene(o))
+    throw CommandExit(2, std::string("fb76: --screenshot waits for the render to finish (--when-done, the default), but ") +
+                             pausing + " holds it there first: use --when-paused, or --after-frames N");
+  if (o.viewer.after_reloads > 0 && !is_scene(o))
+    throw CommandExit(2, "fb76: --after-reloads needs a scene (.toml) to reload, not a memory image");
+  if (is_scene(o) && (o.band || o.contents))
+    throw CommandExit(2, "fb76: --band and --contents describe a memory image; a scene's render says where it is");
+  if (o.compare && !o.reference) throw CommandExit(2, "fb76: --compare needs a --reference picture");
+}
+
+std::vector<int> parse_keys(const std::string& text) {
+  std::vector<int> keys;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string name = text.substr(from, comma - from);
+    const std::optional<int> key = key_named(name);
+    if (!key)
+      throw CommandExit(2, "fb76: --keys: unknown key '" + name +
+                               "': expected a letter, a digit, plus, minus, esc, tab, space, f1, f5, left, right, up, "
+                               "down, pageup, pagedown, [ or ], separated by commas");
+    keys.push_back(*key);
+    from = comma + 1;
+  }
+  return keys;
+}
+
+PixelRect parse_rect(const std::string& text) {
+  int x0, y0, x1, y1;
+  char tail;
+  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &x0, &y0, &x1, &y1, &tail) != 4)
+    throw CommandExit(2, "fb76: --select: expected X0,Y0,X1,Y1 (picture pixels, corners included), not '" + text + "'");
+  return {x0, y0, x1, y1};
+}
+
+void window_options(ViewCommandOptions& o) {
+  ViewerOptions& v = o.viewer;
+  if (o.zoom) {
+    const std::optional<double> z = parse_zoom(*o.zoom);
+    if (!z) throw CommandExit(2, "fb76: --zoom " + *o.zoom + ": expected 1/4, 1/2 or a whole number from 1 to 32");
+    v.zoom = *z;
+  }
+  if (o.dock) v.panel_left = *o.dock == "left";
+  if (o.keys) v.keys = parse_keys(*o.keys);
+  if (o.select) v.select = parse_rect(*o.select);
+  if (o.compare) v.compare = *o.compare == "reference" ? Compare::reference : *o.compare == "difference" ? Compare::difference : Compare::memory;
+  if (o.decimal) v.base = NumberBase::decimal;
+  if (o.no_labels) v.labels = false;
+}
+
 void run_view(ViewCommandOptions& o) {
+  reject_contradictions(o);
+  if (const BandLayout layout = layout_of(o); o.band && *o.band >= layout.band_count())
+    throw CommandExit(2, "fb76: --band " + std::to_string(*o.band) + ": the layout has bands 0 to " +
+                             std::to_string(layout.band_count() - 1));
   parse_addresses(o);
+  window_options(o);
   if (!display_available()) throw CommandExit(2, "fb76: no display: set DISPLAY, or use fb76 render");
   ViewerOptions& v = o.viewer;
   if (!o.view.empty()) v.view = view_named(o.view), v.view_chosen = true;
@@ -202,7 +267,21 @@ void add_view_command(CLI::App& app) {
       ->check(CLI::IsMember({"planes", "display"}));
   cmd->add_option("--view", o->view, "First view: display, intensity, depth or raw")
       ->check(CLI::IsMember({"display", "intensity", "depth", "raw"}));
-  cmd->add_option("--zoom", o->viewer.zoom, "Whole zoom factor (default: the largest that fits)")->check(CLI::Range(1, 32));
+  cmd->add_option("--zoom", o->zoom, "Zoom: 1/4, 1/2 or a whole number from 1 to 32 (default: the largest that fits)");
+  cmd->add_option("--content-scale", o->viewer.content_scale,
+                  "Scale the window, its font and panel by S (default: the monitor's content scale)")
+      ->check(CLI::Range(1.0, 4.0));
+  cmd->add_option("--dock", o->dock, "Dock the panel at the left or the right of the window (D switches)")
+      ->check(CLI::IsMember({"left", "right"}));
+  cmd->add_flag("--decimal", o->decimal, "Value labels and statistics in decimal (O switches; default octal)");
+  cmd->add_flag("--no-labels", o->no_labels, "No value labels at zoom 16 and more (V shows them)");
+  cmd->add_option("--reference", o->reference, "Compare with this picture (PNG, TIFF or EXR, the picture's size)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--compare", o->compare, "With --reference, show at first: memory, reference or difference (C switches)")
+      ->check(CLI::IsMember({"memory", "reference", "difference"}));
+  cmd->add_option("--select", o->select, "A rectangle X0,Y0,X1,Y1 of picture pixels for the statistics, as if dragged");
+  cmd->add_option("--keys", o->keys, "Keys pressed one a frame once the window is open, e.g. plus,plus,h,esc");
+  cmd->add_flag("--print-frames", o->viewer.print_frames, "Print a line for every frame drawn (an idle window draws none)");
   cmd->add_option("--window", o->window, "Window size in screen coordinates, WxH")->capture_default_str();
   cmd->add_flag("!--no-panel", o->viewer.panel, "Hide the panel (Tab shows it)");
   cmd->add_flag("!--no-markers", o->viewer.markers, "Hide the band and last-write markers (M shows them)");
@@ -238,6 +317,10 @@ void add_view_command(CLI::App& app) {
   cmd->add_flag("--print-inspection", o->viewer.print_inspection,
                 "With --screenshot: print the inspector's reading at that moment")
       ->needs("--screenshot");
+  cmd->add_flag("--print-statistics", o->viewer.print_statistics, "With --screenshot: print the statistics at that moment")
+      ->needs("--screenshot");
+  cmd->add_option("--after-reloads", o->viewer.after_reloads, "With --screenshot: wait for N reloads of the scene first")
+      ->check(CLI::PositiveNumber)->needs("--screenshot");
   cmd->callback([o, after] {
     if (after->count() > 0) o->viewer.when = ScreenshotWhen::after_frames;
     run_view(*o);

@@ -1,11 +1,18 @@
-# The viewer: how views map the memory to pictures, the pixel inspector, the memory window's
-# rows and the placement of the picture in the window (no window library: the tests use them),
-# and the live window itself with its panel and memory window (GLFW, OpenGL 2.1, Dear ImGui),
-# optional.
+# The viewer: how views map the memory to pictures, the values behind them, their statistics,
+# the comparison with a reference picture, the pixel inspector, the value labels, the memory
+# window's rows, the placement of the picture in the window and the live render with its
+# reload (no window library: the tests use them), and the live window itself with its panel
+# and memory window (GLFW, OpenGL 2.1, Dear ImGui), optional.
 add_library(fb76_view
+  input_watch.cpp
+  live_render.cpp
   memory_rows.cpp
   pixel_inspector.cpp
+  plane_statistics.cpp
+  reference_comparison.cpp
+  value_label.cpp
   view_mapping.cpp
+  view_values.cpp
   viewport.cpp)
 target_link_libraries(fb76_view PUBLIC fb76_emu PRIVATE fb76_warnings)
 

@@ -46,7 +46,11 @@ void MachinePanel::draw(const RunControl::Snapshot& s, RunControl& control, cons
 }
 
 void MachinePanel::draw_state(const RunControl::Snapshot& s, const AddressMap& map) {
-  if (rendering(s)) {
+  if (rendering(s) && s.band < 0) {
+    ImGui::Text("%s, before the first band", state_name(s.state));
+  } else if (rendering(s) && s.patch < 0) {
+    ImGui::Text("%s, band %d: clearing its planes", state_name(s.state), s.band);  // no patch yet
+  } else if (rendering(s)) {
     ImGui::Text("%s, band %d, patch %lld", state_name(s.state), s.band, static_cast<long long>(s.patch));
   } else {
     ImGui::Text("%s", state_name(s.state));
@@ -68,7 +72,12 @@ void MachinePanel::draw_steps(const RunControl::Snapshot& s, RunControl& control
   if (ImGui::Button("writes (S)")) control.step_writes(static_cast<std::uint64_t>(step_writes_));
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  ImGui::InputInt("##n", &step_writes_);
+  ImGui::InputInt("##n", &step_writes_, 0, 0);
+  // Steps of a thousand writes are common and of one rare: the buttons go by tens.
+  ImGui::SameLine();
+  if (ImGui::SmallButton("/10")) step_writes_ /= 10;
+  ImGui::SameLine();
+  if (ImGui::SmallButton("x10")) step_writes_ = step_writes_ > 100000000 ? step_writes_ : step_writes_ * 10;
   step_writes_ = std::max(1, step_writes_);
 }
 
@@ -93,6 +102,9 @@ void MachinePanel::draw_pace(const RunControl::Snapshot& s, RunControl& control)
 }
 
 void MachinePanel::draw_time_break(const RunControl::Snapshot& s, RunControl& control) {
+  // The field shows the break the machine has (set by --break-at-time or here) when it changes.
+  if (s.break_seconds && s.break_seconds != break_shown_) break_seconds_ = *s.break_seconds;
+  break_shown_ = s.break_seconds;
   ImGui::BeginDisabled(!s.emulated_seconds);
   ImGui::SetNextItemWidth(90);
   ImGui::InputDouble("s##break", &break_seconds_, 0, 0, "%.3f");

@@ -3,6 +3,8 @@
 // or the 1976 pace times 1 to 1000), a break at an emulated time and the watchpoints.
 #pragma once
 
+#include <optional>
+
 #include "emu/address_map.hpp"
 #include "emu/run_control.hpp"
 
@@ -23,6 +25,7 @@ class MachinePanel {
 
   int step_writes_ = 1000;
   double break_seconds_ = 60;
+  std::optional<double> break_shown_;  // the machine's break the field last took (--break-at-time)
 };
 
 // The next 1976 pace for the T key: x1000, x100, x10, x1, then off.

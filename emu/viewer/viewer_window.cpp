@@ -8,12 +8,13 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <thread>
 
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
@@ -21,6 +22,7 @@
 #include "emu/viewer/machine_panel.hpp"
 #include "emu/viewer/memory_rows.hpp"
 #include "emu/viewer/memory_window.hpp"
+#include "emu/viewer/value_label.hpp"
 #include "emu/viewer/viewer_keys.hpp"
 #include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
@@ -35,106 +37,205 @@ bool display_available() {
   return (x11 && *x11) || (wayland && *wayland);
 }
 
+std::optional<int> key_named(const std::string& name) {
+  static const std::pair<const char*, int> named[] = {
+      {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}, {"esc", GLFW_KEY_ESCAPE}, {"tab", GLFW_KEY_TAB},
+      {"space", GLFW_KEY_SPACE}, {"f1", GLFW_KEY_F1}, {"f5", GLFW_KEY_F5}, {"left", GLFW_KEY_LEFT},
+      {"right", GLFW_KEY_RIGHT}, {"up", GLFW_KEY_UP}, {"down", GLFW_KEY_DOWN}, {"pageup", GLFW_KEY_PAGE_UP},
+      {"pagedown", GLFW_KEY_PAGE_DOWN}, {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET}};
+  for (const auto& [n, key] : named)
+    if (name == n) return key;
+  if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
+    return GLFW_KEY_A + (std::toupper(static_cast<unsigned char>(name[0])) - 'A');
+  if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) return GLFW_KEY_0 + (name[0] - '0');
+  return std::nullopt;
+}
+
 namespace {
 
 constexpr double kFrameSeconds = 1.0 / 60;  // the display refresh, never once per write
-constexpr int kPanelWidth = 270;            // screen coordinates
+constexpr double kInputPollSeconds = 0.25;  // how often the scene's files are looked at
+constexpr int kPanelWidth = 270;            // screen coordinates at content scale 1
+constexpr int kFramesAfterInput = 3;        // Dear ImGui settles its layout over a few frames
+
+// What a frame is drawn from: when none of it changes, and no input comes, nothing is drawn.
+struct FrameKey {
+  RunState state;
+  bool halted;
+  std::uint64_t writes, stop_sequence;
+  int band;
+  std::int64_t patch;
+  bool operator==(const FrameKey&) const = default;
+};
 
 class ViewerWindow {
  public:
-  ViewerWindow(Memory& memory, MemoryInfo info, RunControl* control, const ViewerOptions& options)
-      : memory_(memory), info_(std::move(info)), control_(control), options_(options),
-        view_(options.view), settings_(options.settings), panel_(options.panel), markers_(options.markers), help_(options.help),
-        memory_window_(options.memory_at, options.follow_inspector) {}
+  ViewerWindow(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options)
+      : memory_(memory), info_(std::move(info)), control_(control), live_(live), options_(options),
+        view_(options.view), settings_(options.settings), panel_(options.panel), panel_left_(options.panel_left),
+        markers_(options.markers), help_(options.help), labels_(options.labels), base_(options.base),
+        compare_(options.compare), selection_(options.select), memory_window_(options.memory_at, options.follow_inspector) {}
 
   int run();
+  // Any input or change of the window: draw the next frames.
+  void woken() { redraw_ = kFramesAfterInput; }
 
  private:
   bool open();
+  void set_up_scale();
   void close();
   RunControl::Snapshot machine() const;
+  FrameKey key_of(const RunControl::Snapshot& s) const;
+  void wait_for_events(const RunControl::Snapshot& s);
   void frame(const RunControl::Snapshot& s);
+  double fb_ratio() const;
   WindowMetrics metrics() const;
-  Placement placement(const ViewImage& image) const;
+  Placement placement() const;
+  void shown_picture();
   void upload(const ViewImage& image);
   void draw_image(const Placement& p);
+  void draw_labels(const Placement& p);
+  ImVec2 to_screen(const Placement& p, double x, double y) const;
   void draw_markers(const Placement& p, const RunControl::Snapshot& s);
+  void draw_pinned_and_selection(const Placement& p);
   void draw_panel(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
+  void draw_view_section();
+  void draw_statistics();
+  void draw_reload_error();
   void draw_memory_window(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
   void print_new_stop(const RunControl::Snapshot& s);
+  void print_end(const RunControl::Snapshot& s);
   void scripted_deposits(const RunControl::Snapshot& s);
+  void scripted_keys();
   const AddressMap& map() const { return address_map(info_.layout, info_.contents); }
   void draw_help();
-  std::optional<Inspection> inspection(const Placement& p, const ViewImage& image) const;
+  std::optional<Inspection> inspection(const Placement& p) const;
+  std::vector<std::string> inspection_lines(const Inspection& in) const;
+  bool comparing() const { return info_.reference && compare_ != Compare::memory && comparable(view_); }
   bool save_screenshot(const std::filesystem::path& path);
   bool scripted_shot_due(const RunControl::Snapshot& s) const;
   void finish_scripted_shot(const std::optional<Inspection>& inspection);
+  std::vector<std::string> statistics_lines() const;
   void on_key(int key);
-  void on_mouse_button(int button, int action);
+  void on_mouse_button(int button, int action, int mods);
   void on_scroll(double dy);
+  void zoom_to(double zoom);
   void follow_drag();
   void set_view(View v) { view_ = v, view_chosen_ = true; }
   void auto_depth_range();
+  void reload();
+  void watch_inputs();
   std::optional<ImagePixel> write_pixel(ByteAddress address) const;
+  std::optional<ImagePixel> cursor_pixel() const;
 
   Memory& memory_;
   MemoryInfo info_;
   RunControl* control_;
+  LiveRender* live_;
   const ViewerOptions& options_;
   GLFWwindow* window_ = nullptr;
   GLuint texture_ = 0;
   int texture_width_ = 0, texture_height_ = 0;
+  double ui_scale_ = 1;  // the content scale, in screen coordinates
 
   View view_;
   bool view_chosen_ = options_.view_chosen;
   ViewSettings settings_;
-  bool panel_, markers_, help_;
-  int zoom_ = 0;  // 0 until the first frame fits it
+  bool panel_, panel_left_, markers_, help_, labels_;
+  NumberBase base_;
+  Compare compare_;
+  double zoom_ = 0;  // 0 until the first frame fits it
   int pan_x_ = 0, pan_y_ = 0;
   bool dragging_ = false, dragged_ = false;
   double drag_x_ = 0, drag_y_ = 0;
+  bool selecting_ = false;
+  ImagePixel select_from_{0, 0};
+  std::optional<PixelRect> selection_;
   std::optional<ImagePixel> pinned_;
   MemoryWindow memory_window_;
   MachinePanel machine_;
   std::uint64_t printed_stop_ = 0;  // the sequence number of the last halt printed
+  bool printed_end_ = false;
   bool deposited_ = false;          // the scripted deposits are made
+  std::size_t keys_done_ = 0;       // of the scripted keys
   int frames_ = 0;
+  int redraw_ = kFramesAfterInput;  // frames still to draw whatever changes
+  std::optional<FrameKey> drawn_;   // what the last frame was drawn from
+  double inputs_seen_at_ = 0;
   int screenshot_number_ = 0;
   bool close_ = false;
   int status_ = 0;
   ViewImage last_image_;
+  ValuePlane values_;  // the numbers behind last_image_
   std::optional<std::filesystem::path> screenshot_pending_;  // the P key's
 };
 
 ViewerWindow* self(GLFWwindow* w) { return static_cast<ViewerWindow*>(glfwGetWindowUserPointer(w)); }
 
+void wake(GLFWwindow* w) {
+  if (ViewerWindow* v = self(w)) v->woken();
+}
+
 bool ViewerWindow::open() {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-  window_ = glfwCreateWindow(options_.window_width, options_.window_height, options_.title.c_str(), nullptr, nullptr);
+  set_up_scale();
+  window_ = glfwCreateWindow(static_cast<int>(std::lround(options_.window_width * ui_scale_)),
+                             static_cast<int>(std::lround(options_.window_height * ui_scale_)), options_.title.c_str(),
+                             nullptr, nullptr);
   if (!window_) return false;
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
   glfwSetWindowUserPointer(window_, this);
+  // Where the framebuffer has more pixels than the window (macOS, Wayland), the system scales
+  // the window itself: the window keeps the size asked for, and the panel only the remainder.
+  if (const double ratio = fb_ratio(); ratio > 1 && ui_scale_ > 1) {
+    ui_scale_ = std::max(1.0, ui_scale_ / ratio);
+    glfwSetWindowSize(window_, static_cast<int>(std::lround(options_.window_width * ui_scale_)),
+                      static_cast<int>(std::lround(options_.window_height * ui_scale_)));
+  }
   // Our callbacks first: ImGui's backend chains to them.
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    wake(w);
     if (action != GLFW_RELEASE && !ImGui::GetIO().WantCaptureKeyboard) self(w)->on_key(key);
   });
-  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
-    if (!ImGui::GetIO().WantCaptureMouse) self(w)->on_mouse_button(button, action);
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+    wake(w);
+    if (!ImGui::GetIO().WantCaptureMouse || action == GLFW_RELEASE) self(w)->on_mouse_button(button, action, mods);
   });
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
+    wake(w);
     if (!ImGui::GetIO().WantCaptureMouse) self(w)->on_scroll(dy);
   });
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { wake(w); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { wake(w); });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { wake(w); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { wake(w); });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { wake(w); });
+  glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { wake(w); });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // leave no imgui.ini behind
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // leave no imgui.ini behind
   ImGui::StyleColorsDark();
+  // The font drawn at the content scale (crisp), and every size of the style with it.
+  ImFontConfig font;
+  font.SizePixels = static_cast<float>(13 * ui_scale_);
+  io.Fonts->AddFontDefault(&font);
+  ImGui::GetStyle().ScaleAllSizes(static_cast<float>(ui_scale_));
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL2_Init();
   glGenTextures(1, &texture_);
   if (options_.cursor) glfwSetCursorPos(window_, options_.cursor->first, options_.cursor->second);
   return true;
+}
+
+// The primary monitor's content scale as GLFW reports it (or --content-scale): the window, its
+// font and its panel grow with it (X11 and Windows count window sizes in pixels).
+void ViewerWindow::set_up_scale() {
+  float sx = 1, sy = 1;
+  if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) glfwGetMonitorContentScale(monitor, &sx, &sy);
+  ui_scale_ = options_.content_scale > 0 ? options_.content_scale : std::max(1.0f, sx);
 }
 
 void ViewerWindow::close() {
@@ -147,41 +248,97 @@ void ViewerWindow::close() {
   window_ = nullptr;
 }
 
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 int ViewerWindow::run() {
   if (!open()) {
     std::cerr << "fb76: cannot open a window on this display\n";
     return 1;
   }
-  auto next = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_) && !close_) {
-    frame(machine());
-    // Cap the refresh near 60 Hz whatever the driver does with vsync; wake early for input.
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(kFrameSeconds));
-    const auto now = std::chrono::steady_clock::now();
-    if (next < now) next = now;
-    glfwWaitEventsTimeout(std::chrono::duration<double>(next - now).count());
+    watch_inputs();
+    const RunControl::Snapshot s = machine();
+    print_end(s);
+    if (redraw_ > 0 || drawn_ != key_of(s) || screenshot_pending_) {
+      redraw_ = std::max(0, redraw_ - 1);
+      frame(s);
+    }
+    if (!close_) wait_for_events(s);
   }
   close();
   return status_;
+}
+
+FrameKey ViewerWindow::key_of(const RunControl::Snapshot& s) const {
+  return {s.state, s.halted, s.writes, s.stop.sequence, s.band, s.patch};
+}
+
+// Idle when nothing changes: block until an event (input, the window, a halt or the end of the
+// render, which post one); poll at the display rate only while the render can write, and at
+// kInputPollSeconds while the scene's files are watched for a reload.
+void ViewerWindow::wait_for_events(const RunControl::Snapshot& s) {
+  const bool scripted = options_.when != ScreenshotWhen::never || keys_done_ < options_.keys.size();
+  const bool writing = control_ && (s.state == RunState::running || (s.state == RunState::paused && !s.halted));
+  if (redraw_ > 0 || scripted || writing) {
+    glfwWaitEventsTimeout(kFrameSeconds);
+  } else if (live_) {
+    glfwWaitEventsTimeout(kInputPollSeconds);
+  } else {
+    glfwWaitEvents();
+  }
+}
+
+void ViewerWindow::watch_inputs() {
+  if (!live_) return;
+  const double now = now_seconds();
+  if (now - inputs_seen_at_ < kInputPollSeconds) return;
+  inputs_seen_at_ = now;
+  if (live_->inputs_changed()) reload();
+}
+
+void ViewerWindow::reload() {
+  if (!live_) return;
+  redraw_ = kFramesAfterInput;
+  if (!live_->reload()) {
+    std::cerr << "fb76: the scene does not read, the window keeps the last picture: " << live_->error() << std::endl;
+    return;
+  }
+  std::cout << "fb76: reloaded " << live_->scene_path().string() << std::endl;
+  info_.contents = MemoryContents::planes;
+  info_.band = 0;
+  info_.depth = live_->depth();
+  if (!view_chosen_) view_ = View::intensity;
+  printed_end_ = false;
+}
+
+double ViewerWindow::fb_ratio() const {
+  int ww = 0, wh = 0, fw = 0, fh = 0;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  return ww > 0 ? static_cast<double>(fw) / ww : 1;
 }
 
 WindowMetrics ViewerWindow::metrics() const {
   WindowMetrics m{};
   glfwGetWindowSize(window_, &m.window_width, &m.window_height);
   glfwGetFramebufferSize(window_, &m.fb_width, &m.fb_height);
-  const double scale = m.window_width > 0 ? static_cast<double>(m.fb_width) / m.window_width : 1;
-  m.panel_width = panel_ ? static_cast<int>(kPanelWidth * scale) : 0;
+  m.panel_width = panel_ ? static_cast<int>(std::lround(kPanelWidth * ui_scale_ * fb_ratio())) : 0;
+  m.panel_left = panel_left_;
   return m;
 }
 
-Placement ViewerWindow::placement(const ViewImage& image) const {
-  return place_image(metrics(), image.width, image.height, zoom_, pan_x_, pan_y_);
+Placement ViewerWindow::placement() const {
+  return place_image(metrics(), last_image_.width, last_image_.height, zoom_, pan_x_, pan_y_);
 }
 
 bool ViewerWindow::scripted_shot_due(const RunControl::Snapshot& s) const {
   // The panel and overlays take a couple of frames to lay themselves out.
   constexpr int kSettleFrames = 3;
   if (options_.when != ScreenshotWhen::never && frames_ + 1 < kSettleFrames) return false;
+  if (keys_done_ < options_.keys.size()) return false;
+  if (live_ && live_->reloads() < options_.after_reloads) return false;
   switch (options_.when) {
     case ScreenshotWhen::never: return false;
     case ScreenshotWhen::after_frames: return frames_ + 1 >= options_.after_frames;
@@ -198,9 +355,24 @@ RunControl::Snapshot ViewerWindow::machine() const {
   return s;
 }
 
+// The picture shown: the view of the memory, or of the reference, or the difference.
+void ViewerWindow::shown_picture() {
+  if (!comparing()) {
+    last_image_ = map_view(memory_, info_.layout, view_, settings_);
+    values_ = view_values(memory_, info_.layout, view_);
+    return;
+  }
+  const ValuePlane reference = reference_bytes(*info_.reference, info_.layout, view_, info_.band);
+  values_ = compare_ == Compare::reference
+                ? reference
+                : difference(memory_bytes(view_values(memory_, info_.layout, view_), view_), reference);
+  last_image_ = picture_of(values_);
+}
+
 // `s` is read before the memory: when it says paused or finished, the words cannot change while
 // this frame maps them, so a screenshot equals the memory at that moment.
 void ViewerWindow::frame(const RunControl::Snapshot& s) {
+  drawn_ = key_of(s);
   const bool scripted_shot = scripted_shot_due(s);
   if (info_.live && s.state == RunState::finished) {
     info_.contents = MemoryContents::display;
@@ -210,20 +382,23 @@ void ViewerWindow::frame(const RunControl::Snapshot& s) {
 
   follow_drag();
   scripted_deposits(s);
-  last_image_ = map_view(memory_, info_.layout, view_, settings_);
+  shown_picture();
   if (zoom_ == 0) zoom_ = options_.zoom > 0 ? options_.zoom : zoom_to_fit(metrics(), last_image_.width, last_image_.height);
   upload(last_image_);
-  const Placement p = placement(last_image_);
-  const std::optional<Inspection> looked = inspection(p, last_image_);
+  const Placement p = placement();
+  const std::optional<Inspection> looked = inspection(p);
 
   ImGui_ImplOpenGL2_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   draw_image(p);
+  draw_labels(p);
   const bool rendering = s.state == RunState::running || s.state == RunState::paused;
   if (markers_ && info_.live && rendering) draw_markers(p, s);
+  draw_pinned_and_selection(p);
   if (panel_) draw_panel(s, looked);
   draw_memory_window(s, looked);
+  draw_reload_error();
   if (help_) draw_help();
   ImGui::Render();
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
@@ -240,21 +415,32 @@ void ViewerWindow::frame(const RunControl::Snapshot& s) {
   }
   glfwSwapBuffers(window_);
   ++frames_;
+  if (options_.print_frames) std::cout << "frame " << frames_ << std::endl;
+  scripted_keys();
+}
+
+// The --keys, one a frame once the window has laid itself out, as if typed.
+void ViewerWindow::scripted_keys() {
+  if (frames_ < 3 || keys_done_ >= options_.keys.size()) return;
+  on_key(options_.keys[keys_done_++]);
+  redraw_ = kFramesAfterInput;
 }
 
 void ViewerWindow::finish_scripted_shot(const std::optional<Inspection>& looked) {
   if (!options_.dump.empty()) {
     save_memory_image(memory_, options_.dump);
-    save_dump_description({layout_name(info_.layout), info_.contents, info_.band, info_.depth},
-                          options_.dump);
+    save_dump_description({layout_name(info_.layout), info_.contents, info_.band, info_.depth}, options_.dump,
+                          "fb76 view --dump");
   }
   if (options_.print_inspection) {
     if (looked) {
-      for (const std::string& line : looked->lines()) std::cout << "inspect: " << line << '\n';
+      for (const std::string& line : inspection_lines(*looked)) std::cout << "inspect: " << line << '\n';
     } else {
       std::cout << "inspect: nothing under the cursor\n";
     }
   }
+  if (options_.print_statistics)
+    for (const std::string& line : statistics_lines()) std::cout << "statistics: " << line << '\n';
   close_ = true;
 }
 
@@ -297,6 +483,38 @@ void ViewerWindow::draw_image(const Placement& p) {
   glDisable(GL_TEXTURE_2D);
 }
 
+// At zoom 16 and more, each visible pixel's value in the dot font, black on bright pixels and
+// white on dark ones, in whole device pixels (drawn with GL: a screenful is many thousand dots).
+void ViewerWindow::draw_labels(const Placement& p) {
+  if (!labels_ || p.zoom < kLabelZoom || values_.width != last_image_.width) return;
+  const WindowMetrics m = metrics();
+  const int cell = static_cast<int>(p.zoom);
+  const int x_first = std::max(0, (canvas_left(m) - p.x0) / cell), y_first = std::max(0, -p.y0 / cell);
+  const int x_last = std::min(last_image_.width - 1, (canvas_left(m) + canvas_width(m) - p.x0) / cell);
+  const int y_last = std::min(last_image_.height - 1, (m.fb_height - p.y0) / cell);
+  glBegin(GL_QUADS);
+  for (int y = y_first; y <= y_last; ++y)
+    for (int x = x_first; x <= x_last; ++x) {
+      const std::size_t k = 4 * (static_cast<std::size_t>(y) * last_image_.width + x);
+      const int luma = (2 * last_image_.rgba[k] + 5 * last_image_.rgba[k + 1] + last_image_.rgba[k + 2]) / 8;
+      const float ink = luma >= 128 ? 0.0f : 1.0f;
+      glColor3f(ink, ink, ink);
+      const int cx = p.x0 + x * cell, cy = p.y0 + y * cell;
+      for (const LabelDot& d : label_dots(value_text(values_.at(x, y), values_, base_), cell)) {
+        glVertex2i(cx + d.x, cy + d.y), glVertex2i(cx + d.x + d.size, cy + d.y);
+        glVertex2i(cx + d.x + d.size, cy + d.y + d.size), glVertex2i(cx + d.x, cy + d.y + d.size);
+      }
+    }
+  glEnd();
+  glColor3f(1, 1, 1);
+}
+
+// A picture corner (in picture pixels) in ImGui's screen coordinates.
+ImVec2 ViewerWindow::to_screen(const Placement& p, double x, double y) const {
+  const double r = 1 / fb_ratio();
+  return ImVec2(static_cast<float>((p.x0 + x * p.zoom) * r), static_cast<float>((p.y0 + y * p.zoom) * r));
+}
+
 // The picture pixel a word write at `address` lands on in the current view, if any.
 std::optional<ImagePixel> ViewerWindow::write_pixel(ByteAddress address) const {
   const auto p = view_pixel_of(info_.layout, view_, address);
@@ -305,40 +523,65 @@ std::optional<ImagePixel> ViewerWindow::write_pixel(ByteAddress address) const {
 }
 
 void ViewerWindow::draw_markers(const Placement& p, const RunControl::Snapshot& s) {
-  const WindowMetrics m = metrics();
-  const double to_screen = m.fb_width > 0 ? static_cast<double>(m.window_width) / m.fb_width : 1;
   ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel and the memory window
-  const auto corner = [&](double x, double y) {
-    return ImVec2(static_cast<float>((p.x0 + x * p.zoom) * to_screen), static_cast<float>((p.y0 + y * p.zoom) * to_screen));
-  };
   // The band being rendered: its rows in the display picture; the whole picture of a plane.
   if (s.band >= 0) {
     const double y0 = view_ == View::display ? info_.layout.band_first_line(s.band) : 0;
     const double lines = view_ == View::display || view_ == View::depth || view_ == View::intensity
                              ? info_.layout.band_lines() : last_image_.height;
-    draw->AddRect(corner(0, y0), corner(last_image_.width, y0 + lines), IM_COL32(80, 200, 255, 255), 0, 0, 2);
+    draw->AddRect(to_screen(p, 0, y0), to_screen(p, last_image_.width, y0 + lines), IM_COL32(80, 200, 255, 255), 0, 0, 2);
     char label[64];
     std::snprintf(label, sizeof label, "band %d", s.band);
-    draw->AddText(ImVec2(corner(0, y0).x + 4, corner(0, y0).y + 2), IM_COL32(80, 200, 255, 255), label);
+    const ImVec2 at = to_screen(p, 0, y0);
+    draw->AddText(ImVec2(at.x + 4, at.y + 2), IM_COL32(80, 200, 255, 255), label);
   }
   // The last writes, newest brightest.
   for (std::size_t k = 0; k < s.recent_count; ++k) {
     const auto at = write_pixel(s.recent[k]);
     if (!at) continue;
     const auto alpha = static_cast<int>(255 - 200 * k / RunControl::kRecentWrites);
-    const ImVec2 a = corner(at->x - 1, at->y - 1), b = corner(at->x + 2, at->y + 2);
-    draw->AddRect(a, b, IM_COL32(255, 60, 40, alpha));
+    draw->AddRect(to_screen(p, at->x - 1, at->y - 1), to_screen(p, at->x + 2, at->y + 2), IM_COL32(255, 60, 40, alpha));
   }
 }
 
-std::optional<Inspection> ViewerWindow::inspection(const Placement& p, const ViewImage& image) const {
+// The pinned pixel's mark (a yellow square around it) and the dragged rectangle (green).
+void ViewerWindow::draw_pinned_and_selection(const Placement& p) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  if (pinned_) {
+    const float grow = p.zoom >= 4 ? 0 : 2;
+    const ImVec2 a = to_screen(p, pinned_->x, pinned_->y), b = to_screen(p, pinned_->x + 1, pinned_->y + 1);
+    draw->AddRect(ImVec2(a.x - grow - 1, a.y - grow - 1), ImVec2(b.x + grow + 1, b.y + grow + 1), IM_COL32(255, 220, 0, 255));
+  }
+  if (selection_) {
+    const PixelRect& r = *selection_;
+    draw->AddRect(to_screen(p, std::min(r.x0, r.x1), std::min(r.y0, r.y1)),
+                  to_screen(p, std::max(r.x0, r.x1) + 1, std::max(r.y0, r.y1) + 1), IM_COL32(60, 255, 120, 255));
+  }
+}
+
+std::vector<std::string> ViewerWindow::inspection_lines(const Inspection& in) const {
+  std::vector<std::string> lines = in.lines();
+  if (info_.reference && comparable(view_)) {
+    const ValuePlane mem = memory_bytes(view_values(memory_, info_.layout, view_), view_);
+    const ValuePlane ref = reference_bytes(*info_.reference, info_.layout, view_, info_.band);
+    const int m = mem.at(in.x, in.y), r = ref.at(in.x, in.y);
+    lines.push_back("memory: display byte " + std::to_string(m));
+    lines.push_back("reference: display byte " + std::to_string(r));
+    lines.push_back("difference: " + std::string(m - r > 0 ? "+" : "") + std::to_string(m - r));
+  }
+  return lines;
+}
+
+std::optional<ImagePixel> ViewerWindow::cursor_pixel() const {
+  double cx, cy;
+  glfwGetCursorPos(window_, &cx, &cy);
+  return pixel_under_cursor(metrics(), placement(), cx, cy, last_image_.width, last_image_.height);
+}
+
+std::optional<Inspection> ViewerWindow::inspection(const Placement&) const {
   std::optional<ImagePixel> at = pinned_;
   // Over a window of the panel's (the memory window lies over the picture) nothing is inspected.
-  if (!at && !ImGui::GetIO().WantCaptureMouse) {
-    double cx, cy;
-    glfwGetCursorPos(window_, &cx, &cy);
-    at = pixel_under_cursor(metrics(), p, cx, cy, image.width, image.height);
-  }
+  if (!at && !ImGui::GetIO().WantCaptureMouse) at = cursor_pixel();
   if (!at) return std::nullopt;
   return inspect(memory_, info_.layout, view_, info_.contents, at->x, at->y, info_.depth);
 }
@@ -346,10 +589,38 @@ std::optional<Inspection> ViewerWindow::inspection(const Placement& p, const Vie
 void ViewerWindow::draw_panel(const RunControl::Snapshot& s, const std::optional<Inspection>& looked) {
   int ww, wh;
   glfwGetWindowSize(window_, &ww, &wh);
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(ww - kPanelWidth), 0));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), static_cast<float>(wh)));
+  const float width = static_cast<float>(kPanelWidth * ui_scale_);
+  ImGui::SetNextWindowPos(ImVec2(panel_left_ ? 0 : static_cast<float>(ww) - width, 0));
+  ImGui::SetNextWindowSize(ImVec2(width, static_cast<float>(wh)));
   ImGui::Begin("fb76", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushTextWrapPos(0);  // wrap every line at the panel's edge
+  draw_view_section();
 
+  ImGui::Separator();
+  ImGui::TextUnformatted("Machine");
+  if (info_.live && control_) {
+    machine_.draw(s, *control_, map());
+  } else {
+    ImGui::Text("memory image: %s", info_.contents == MemoryContents::display ? "display picture" : "band planes");
+    if (info_.contents == MemoryContents::planes) ImGui::Text("band %d", info_.band);
+  }
+
+  ImGui::Separator();
+  ImGui::TextUnformatted(pinned_ ? "Inspector (pinned: Esc unpins)" : "Inspector");
+  if (looked) {
+    for (const std::string& line : inspection_lines(*looked)) ImGui::TextWrapped("%s", line.c_str());
+  } else {
+    ImGui::TextDisabled("move the cursor over the picture");
+  }
+  ImGui::Separator();
+  draw_statistics();
+  ImGui::Separator();
+  ImGui::TextDisabled("H: help   Tab: panel   D: dock");
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}
+
+void ViewerWindow::draw_view_section() {
   ImGui::TextUnformatted("View");
   int v = static_cast<int>(view_);
   const char* names[] = {"1 display picture", "2 intensity plane", "3 depth plane", "4 raw words"};
@@ -362,27 +633,82 @@ void ViewerWindow::draw_panel(const RunControl::Snapshot& s, const std::optional
     ImGui::Checkbox("false colour (F)", &settings_.false_colour);
     if (ImGui::Button("auto range (A)")) auto_depth_range();
   }
-  ImGui::Text("zoom %dx   %s", zoom_, info_.layout.describe().c_str());
-
-  ImGui::Separator();
-  ImGui::TextUnformatted("Machine");
-  if (info_.live && control_) {
-    machine_.draw(s, *control_, map());
-  } else {
-    ImGui::Text("memory image: %s", info_.contents == MemoryContents::display ? "display picture" : "band planes");
-    if (info_.contents == MemoryContents::planes) ImGui::Text("band %d", info_.band);
+  if (info_.reference) {
+    int c = static_cast<int>(compare_);
+    ImGui::TextUnformatted("Compare (C)");
+    for (int k = 0; k < 3; ++k) {
+      if (k) ImGui::SameLine();
+      if (ImGui::RadioButton(compare_name(static_cast<Compare>(k)), &c, k)) compare_ = static_cast<Compare>(k);
+    }
+    if (!comparable(view_)) ImGui::TextDisabled("views 1 and 2 compare with the reference");
+    if (comparing() && compare_ == Compare::difference) {
+      // The colour scale: -255 .. 0 .. +255 display bytes.
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight();
+      ImDrawList* draw = ImGui::GetWindowDrawList();
+      for (int k = 0; k < 64; ++k) {
+        const Rgb col = difference_colour(-255 + k * 510 / 63);
+        const float left = at.x + w * static_cast<float>(k) / 64, right = at.x + w * static_cast<float>(k + 1) / 64;
+        draw->AddRectFilled(ImVec2(left, at.y), ImVec2(right, at.y + h), IM_COL32(col.r, col.g, col.b, 255));
+      }
+      ImGui::Dummy(ImVec2(w, h));
+      ImGui::TextUnformatted("-255 (reference brighter)  0  +255");
+    }
   }
+  ImGui::Text("zoom %s   %s", zoom_name(zoom_).c_str(), info_.layout.describe().c_str());
+  ImGui::Text("values in %s (O)%s", base_ == NumberBase::octal ? "octal" : "decimal",
+              labels_ ? "" : ", labels off (V)");
+}
 
-  ImGui::Separator();
-  ImGui::TextUnformatted(pinned_ ? "Inspector (pinned)" : "Inspector");
-  if (looked) {
-    for (const std::string& line : looked->lines()) ImGui::TextUnformatted(line.c_str());
+std::vector<std::string> ViewerWindow::statistics_lines() const {
+  const PlaneStatistics st = plane_statistics(values_, selection_);
+  std::vector<std::string> lines;
+  if (selection_) {
+    const PixelRect& r = *selection_;
+    lines.push_back("rectangle (" + std::to_string(std::min(r.x0, r.x1)) + ", " + std::to_string(std::min(r.y0, r.y1)) +
+                    ") - (" + std::to_string(std::max(r.x0, r.x1)) + ", " + std::to_string(std::max(r.y0, r.y1)) + ")");
   } else {
-    ImGui::TextDisabled("move the cursor over the picture");
+    lines.push_back(std::string("the whole ") + (comparing() ? compare_name(compare_) : view_name(view_)));
   }
-  ImGui::Separator();
-  ImGui::TextDisabled("H: help   Tab: panel");
+  lines.push_back("pixels " + std::to_string(st.pixels) + ", drawn " + std::to_string(st.drawn) + " (not " +
+                  value_text(values_.clear, values_, base_) + ")");
+  if (st.drawn) {
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.3f", st.mean);
+    lines.push_back("min " + value_text(st.min, values_, base_) + ", max " + value_text(st.max, values_, base_) +
+                    ", mean " + mean + " (decimal)");
+  }
+  return lines;
+}
+
+void ViewerWindow::draw_statistics() {
+  ImGui::TextUnformatted(selection_ ? "Statistics (right-drag; Esc clears)" : "Statistics (right-drag a rectangle)");
+  for (const std::string& line : statistics_lines()) ImGui::TextWrapped("%s", line.c_str());
+  const PlaneStatistics st = plane_statistics(values_, selection_);
+  float bins[PlaneStatistics::kBins];
+  for (int k = 0; k < PlaneStatistics::kBins; ++k) bins[k] = static_cast<float>(st.histogram[static_cast<std::size_t>(k)]);
+  ImGui::PlotHistogram("##histogram", bins, PlaneStatistics::kBins, 0, nullptr, 0, FLT_MAX,
+                       ImVec2(ImGui::GetContentRegionAvail().x, static_cast<float>(60 * ui_scale_)));
+  ImGui::TextDisabled("histogram of the drawn values, %s to %s", value_text(values_.smallest, values_, base_).c_str(),
+                      value_text(values_.largest, values_, base_).c_str());
+}
+
+// A scene that no longer reads: its error over the picture, which is the last good one.
+void ViewerWindow::draw_reload_error() {
+  if (!live_ || live_->error().empty()) return;
+  const WindowMetrics m = metrics();
+  const double r = 1 / fb_ratio();
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(canvas_left(m) * r), 0));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(canvas_width(m) * r), 0));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(120, 20, 20, 255));
+  ImGui::Begin("reload", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing |
+                                      ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushTextWrapPos(static_cast<float>(canvas_width(m) * r) - 10);
+  ImGui::TextUnformatted("The scene does not read; the picture is the last good one. Save a fix to reload (F5).");
+  ImGui::TextUnformatted(live_->error().c_str());
+  ImGui::PopTextWrapPos();
   ImGui::End();
+  ImGui::PopStyleColor();
 }
 
 void ViewerWindow::draw_memory_window(const RunControl::Snapshot& s, const std::optional<Inspection>& looked) {
@@ -406,10 +732,18 @@ void ViewerWindow::print_new_stop(const RunControl::Snapshot& s) {
   std::cout << "stopped: " << describe_stop(s.stop, map()) << std::endl;
 }
 
+// The end of a live render, once (and once again after each reload).
+void ViewerWindow::print_end(const RunControl::Snapshot& s) {
+  if (!live_ || printed_end_ || s.state == RunState::running || s.state == RunState::paused) return;
+  printed_end_ = true;
+  const char* how = s.state == RunState::finished ? "finished" : s.state == RunState::stopped ? "stopped" : "failed";
+  std::cout << "fb76: the render " << how << " after " << s.writes << " word writes" << std::endl;
+}
+
 void ViewerWindow::draw_help() {
   ImGui::SetNextWindowPos(ImVec2(20, 20), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.9f);
-  ImGui::Begin("keys", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  ImGui::Begin("keys (Esc or H closes)", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
   if (ImGui::BeginTable("keys", 2)) {
     for (const KeyHelp& k : kViewerKeys) {
       ImGui::TableNextRow();
@@ -457,6 +791,23 @@ void ViewerWindow::auto_depth_range() {
   settings_.depth_black = hi;
 }
 
+// Zooms about the cursor when it is over the canvas (the pixel under it stays), else about the
+// canvas's centre.
+void ViewerWindow::zoom_to(double zoom) {
+  if (zoom == zoom_) return;
+  const WindowMetrics m = metrics();
+  double cx, cy;
+  glfwGetCursorPos(window_, &cx, &cy);
+  const double dx = cx * m.fb_width / std::max(1, m.window_width);
+  const bool over_canvas = dx >= canvas_left(m) && dx < canvas_left(m) + canvas_width(m) && cy >= 0 && cy < m.window_height;
+  if (!over_canvas) {
+    cx = (canvas_left(m) + canvas_width(m) / 2.0) * m.window_width / std::max(1, m.fb_width);
+    cy = m.window_height / 2.0;
+  }
+  const Pan pan = zoom_about(m, placement(), last_image_.width, last_image_.height, zoom, cx, cy);
+  zoom_ = zoom, pan_x_ = pan.x, pan_y_ = pan.y;
+}
+
 void ViewerWindow::on_key(int key) {
   const WindowMetrics m = metrics();
   switch (key) {
@@ -468,9 +819,9 @@ void ViewerWindow::on_key(int key) {
     case GLFW_KEY_A: auto_depth_range(); break;
     case GLFW_KEY_R: settings_.depth_black = 0xFFFF, settings_.depth_white = 0; break;
     case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD: zoom_ = std::min(zoom_ + 1, 32); break;
+    case GLFW_KEY_KP_ADD: zoom_to(zoom_in(zoom_)); break;
     case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: zoom_ = std::max(zoom_ - 1, 1); break;
+    case GLFW_KEY_KP_SUBTRACT: zoom_to(zoom_out(zoom_)); break;
     case GLFW_KEY_0: zoom_ = zoom_to_fit(m, last_image_.width, last_image_.height), pan_x_ = pan_y_ = 0; break;
     case GLFW_KEY_LEFT:
     case GLFW_KEY_RIGHT:
@@ -483,9 +834,13 @@ void ViewerWindow::on_key(int key) {
       pinned_->y = std::clamp(pinned_->y, 0, last_image_.height - 1);
       break;
     }
-    case GLFW_KEY_ESCAPE:
-      if (pinned_) {
+    case GLFW_KEY_ESCAPE:  // the innermost thing first: the help, the pin, the rectangle, then the window
+      if (help_) {
+        help_ = false;
+      } else if (pinned_) {
         pinned_.reset();
+      } else if (selection_) {
+        selection_.reset();
       } else {
         glfwSetWindowShouldClose(window_, GLFW_TRUE);
       }
@@ -519,6 +874,14 @@ void ViewerWindow::on_key(int key) {
       break;
     case GLFW_KEY_U: if (control_) control_->set_writes_per_second(0); break;
     case GLFW_KEY_M: markers_ = !markers_; break;
+    case GLFW_KEY_O: base_ = base_ == NumberBase::octal ? NumberBase::decimal : NumberBase::octal; break;
+    case GLFW_KEY_V: labels_ = !labels_; break;
+    case GLFW_KEY_C:
+      if (info_.reference) compare_ = static_cast<Compare>((static_cast<int>(compare_) + 1) % 3);
+      break;
+    case GLFW_KEY_D: panel_left_ = !panel_left_; break;
+    case GLFW_KEY_F5:
+    case GLFW_KEY_L: reload(); break;
     case GLFW_KEY_P: {
       std::filesystem::path path;
       do path = "fb76-screenshot-" + std::to_string(++screenshot_number_) + ".png";
@@ -533,7 +896,25 @@ void ViewerWindow::on_key(int key) {
   }
 }
 
-void ViewerWindow::on_mouse_button(int button, int action) {
+// Left: drag to pan, click to pin. Right (or Shift with the left): drag a rectangle for the
+// statistics; a right click without a drag clears it.
+void ViewerWindow::on_mouse_button(int button, int action, int mods) {
+  const bool select = button == GLFW_MOUSE_BUTTON_RIGHT || (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT));
+  if (select) {
+    const auto at = cursor_pixel();
+    if (action == GLFW_PRESS) {
+      selecting_ = at.has_value(), dragged_ = false;
+      if (at) select_from_ = *at;
+    } else if (selecting_) {
+      selecting_ = false;
+      if (at && (at->x != select_from_.x || at->y != select_from_.y)) {
+        selection_ = PixelRect{select_from_.x, select_from_.y, at->x, at->y};
+      } else if (!dragged_) {
+        selection_.reset();
+      }
+    }
+    return;
+  }
   if (button != GLFW_MOUSE_BUTTON_LEFT) return;
   double x, y;
   glfwGetCursorPos(window_, &x, &y);
@@ -541,35 +922,39 @@ void ViewerWindow::on_mouse_button(int button, int action) {
     dragging_ = true, dragged_ = false, drag_x_ = x, drag_y_ = y;
     return;
   }
+  if (!dragging_) return;
   dragging_ = false;
   if (dragged_) return;
   // A click without a drag pins the inspector to the pixel under the cursor.
-  const Placement p = placement(last_image_);
-  pinned_ = pixel_under_cursor(metrics(), p, x, y, last_image_.width, last_image_.height);
+  pinned_ = cursor_pixel();
 }
 
 // Panning follows the cursor while the left button is held; a move of a few pixels makes the
-// press a drag rather than a click.
+// press a drag rather than a click. A rectangle being dragged follows the cursor.
 void ViewerWindow::follow_drag() {
+  if (selecting_) {
+    if (const auto at = cursor_pixel(); at && (at->x != select_from_.x || at->y != select_from_.y)) {
+      selection_ = PixelRect{select_from_.x, select_from_.y, at->x, at->y};
+      dragged_ = true;
+    }
+    return;
+  }
   if (!dragging_) return;
   double x, y;
   glfwGetCursorPos(window_, &x, &y);
   if (!dragged_ && std::abs(x - drag_x_) + std::abs(y - drag_y_) < 3) return;
   dragged_ = true;
-  const WindowMetrics m = metrics();
-  const double scale = m.window_width > 0 ? static_cast<double>(m.fb_width) / m.window_width : 1;
+  const double scale = fb_ratio();
   pan_x_ += static_cast<int>(std::lround((x - drag_x_) * scale));
   pan_y_ += static_cast<int>(std::lround((y - drag_y_) * scale));
   drag_x_ = x, drag_y_ = y;
 }
 
-void ViewerWindow::on_scroll(double dy) {
-  zoom_ = std::clamp(zoom_ + (dy > 0 ? 1 : -1), 1, 32);
-}
+void ViewerWindow::on_scroll(double dy) { zoom_to(dy > 0 ? zoom_in(zoom_) : zoom_out(zoom_)); }
 
 }  // namespace
 
-int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, const ViewerOptions& options) {
+int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) {
     std::cerr << "fb76: GLFW error 0x" << std::hex << code << std::dec << ": " << text << '\n';
   });
@@ -577,11 +962,14 @@ int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, const Viewe
     std::cerr << "fb76: no display: set DISPLAY, or use fb76 render\n";
     return 2;
   }
+  // A halt or the end of the render wakes the window from its wait for events.
+  if (control) control->set_on_halt([] { glfwPostEmptyEvent(); });
   int status;
   {
-    ViewerWindow window(memory, std::move(info), control, options);
+    ViewerWindow window(memory, std::move(info), control, live, options);
     status = window.run();
   }
+  if (control) control->set_on_halt(nullptr);
   glfwTerminate();
   return status;
 }

@@ -10,8 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "emu/viewer/pixel_inspector.hpp"
 #include "emu/run_control.hpp"
+#include "emu/viewer/live_render.hpp"
+#include "emu/viewer/pixel_inspector.hpp"
+#include "emu/viewer/plane_statistics.hpp"
+#include "emu/viewer/reference_comparison.hpp"
 #include "emu/viewer/view_mapping.hpp"
 #include "framebuffer/band_layout.hpp"
 #include "framebuffer/memory.hpp"
@@ -24,9 +27,19 @@ struct ViewerOptions {
   View view = View::intensity;
   bool view_chosen = false;  // false: switch to the display picture when the render finishes
   ViewSettings settings;
-  int zoom = 0;              // 0: the largest that fits
+  double zoom = 0;           // 0: the largest that fits; else 1/4, 1/2, 1, 2 ... 32
   int window_width = 800, window_height = 560;
+  double content_scale = 0;  // 0: the monitor's (GLFW's content scale); else this one
   bool panel = true;
+  bool panel_left = false;   // dock the panel at the left of the window
+  bool labels = true;        // the value labels at zoom 16 and more
+  NumberBase base = NumberBase::octal;
+  Compare compare = Compare::memory;
+  std::vector<int> keys;     // GLFW keys pressed one a frame once the window has settled (--keys)
+  std::optional<PixelRect> select;  // a rectangle for the statistics, as if dragged
+  bool print_frames = false;     // print a line for every frame drawn
+  bool print_statistics = false; // print the statistics with the scripted screenshot
+  int after_reloads = 0;         // the scripted screenshot waits for this many reloads
   bool markers = true;
   bool help = false;         // the help overlay at start
   std::string title = "fb76";
@@ -53,13 +66,19 @@ struct MemoryInfo {
   int band = 0;  // for a memory image of a band
   std::optional<DepthMapping> depth;
   bool live = false;  // a render is running (contents become display when it finishes)
+  const ReferencePicture* reference = nullptr;  // --reference
 };
+
+// The GLFW key of a name in --keys ("plus", "minus", "esc", "tab", "space", "f1", "f5", "left",
+// "right", "up", "down", "pageup", "pagedown", a letter or a digit); nullopt for others.
+std::optional<int> key_named(const std::string& name);
 
 // True when an X11 or Wayland display is named in the environment.
 bool display_available();
 
-// Runs the window until it is closed (or the scripted screenshot is taken). Returns the exit
-// status: 0, or 1 when the window could not be opened or a screenshot not written.
-int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, const ViewerOptions& options);
+// Runs the window until it is closed (or the scripted screenshot is taken). `live`: the render
+// being shown, to reload (nullptr for a memory image). Returns the exit status: 0, or 1 when the
+// window could not be opened or a screenshot not written.
+int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options);
 
 }  // namespace fb76

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "emu/address_map.hpp"
@@ -134,18 +136,75 @@ TEST(RunControl, ResumedRenderFinishesWithThePictureOfAnUncontrolledOne) {
   for (WordIndex i = 0; i < plain.size_words(); ++i) ASSERT_EQ(r.memory().peek(i), plain.peek(i));
 }
 
-// The pace is an upper bound on the writes in any stretch of time, whatever the host's speed.
+// The pace is an upper bound on the writes in any stretch of time. Real time is a fake clock
+// that only the test moves, in uneven steps, so the bound is checked exactly, whatever the
+// host's speed or load: a write goes while the machine is less than one write ahead of R t, so
+// after t seconds at R writes a second the render is held with ceil(R t + 1) writes done.
 TEST(RunControl, PaceBoundsTheWriteRate) {
   constexpr double kRate = 20000;
-  const auto start = std::chrono::steady_clock::now();  // before the pace starts counting
-  ControlledRender r([](RunControl& c) { c.set_writes_per_second(kRate); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const std::uint64_t writes = r.control().snapshot().writes;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LE(static_cast<double>(writes), kRate * elapsed + 2);
-  EXPECT_GT(writes, 0u);
+  std::atomic<double> real{0};
+  ControlledRender r([&](RunControl& c) {
+    c.set_time_source([&real] { return real.load(); });
+    c.set_writes_per_second(kRate);
+  });
+  const auto held_at = [&](std::uint64_t writes) {
+    return r.wait_until([writes](const RunControl::Snapshot& s) { return s.held_by_pace && s.writes == writes; });
+  };
+  ASSERT_TRUE(held_at(1));  // the pace's origin is real time 0, at the first write
+  // R t = 2.26, 9.66, 49.66, 49.91, 249.91, 311.91: never near a whole number of writes.
+  const double steps[] = {0.000113, 0.00037, 0.002, 0.0000125, 0.01, 0.0031};
+  double t = 0;
+  for (const double step : steps) {
+    t += step;
+    real = t;
+    const auto bound = static_cast<std::uint64_t>(std::ceil(kRate * t + 1));
+    EXPECT_TRUE(held_at(bound)) << "at " << t << " s: " << r.control().snapshot().writes << " writes, expected " << bound;
+    EXPECT_LT(static_cast<double>(r.control().snapshot().writes), kRate * t + 2);
+  }
 }
 
+// pause() returns only when no further bus cycle can happen: the render thread is held at a
+// halt, and the memory's own count of writes stands still at the run control's. Many times,
+// at whatever moment the render thread is in (a write let through, between writes, paced).
+TEST(RunControl, PauseReturnsWithTheRenderThreadHalted) {
+  ControlledRender r;
+  // Once the render thread has met the run control (before, a pause returns at once: no write
+  // can have been let through, and the first one halts).
+  ASSERT_TRUE(r.wait_until([](const RunControl::Snapshot& s) { return s.writes > 0; }));
+  for (int k = 0; k < 200; ++k) {
+    if (k == 100) r.control().set_writes_per_second(200000);  // the render thread also waits in the pace
+    r.control().pause();
+    const RunControl::Snapshot s = r.control().snapshot();
+    if (s.state == RunState::finished) break;
+    ASSERT_EQ(s.state, RunState::paused);
+    ASSERT_TRUE(s.halted) << "pause() returned before the render thread halted, at round " << k;
+    // The thread is held: its writes are visible here (the lock orders them) and no more come.
+    ASSERT_EQ(r.memory().counters().word_writes, s.writes);
+    ASSERT_EQ(r.control().snapshot().writes, s.writes);
+    r.control().resume();
+  }
+}
+
+// A pause before the render thread has met the run control returns at once; its first write halts.
+TEST(RunControl, PauseBeforeTheRenderStartsHaltsAtTheFirstWrite) {
+  ControlledRender r([](RunControl& c) { c.pause(); });
+  ASSERT_TRUE(r.wait_for_halt());
+  EXPECT_EQ(r.memory().counters().word_writes, 0u);
+}
+
+// A reload renders again with the same control: running from write 0, watches kept.
+TEST(RunControl, RestartsForANewRender) {
+  RunControl c;
+  const int id = c.watch_writes(0400);
+  c.finish(RunState::finished);
+  c.restart();
+  const RunControl::Snapshot s = c.snapshot();
+  EXPECT_EQ(s.state, RunState::running);
+  EXPECT_EQ(s.writes, 0u);
+  EXPECT_EQ(s.band, -1);
+  ASSERT_EQ(s.watches.size(), 1u);
+  EXPECT_EQ(s.watches[0].id, id);
+}
 
 // Every write of an uncontrolled render of the same scene, to say where a watch must stop.
 const test::WriteRecorder& uncontrolled() {

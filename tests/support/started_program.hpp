@@ -45,6 +45,7 @@ class StartedProgram {
   StartedProgram& operator=(const StartedProgram&) = delete;
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   // True when it stopped itself; false when it ended first.
   bool wait_until_stopped() {
     int status = 0;

@@ -3,21 +3,32 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <memory>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "emu/address_map.hpp"
 #include "emu/band_scheduler.hpp"
 #include "emu/clock.hpp"
 #include "emu/stop_description.hpp"
 #include "emu/viewer/memory_window.hpp"
+#include "emu/viewer/value_label.hpp"
 #include "emu/viewer/view_mapping.hpp"
+#include "emu/viewer/view_values.hpp"
 #include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
+#include "framebuffer/picture_export.hpp"
 #include "framebuffer/word.hpp"
 #include "renderer/scene_reader.hpp"
+#include "emu/dump_description.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
+#include "support/started_program.hpp"
 #include "support/temp_dir.hpp"
 #include "support/write_recorder.hpp"
 
@@ -392,6 +403,378 @@ TEST_F(ViewerWindow, BreakAtAnEmulatedTimeStopsTheRenderThere) {
   int differing = 0;
   for (WordIndex w = 0; w < paused.size_words(); ++w) differing += paused.peek(w) != finished.peek(w);
   EXPECT_GT(differing, 1000);
+}
+
+// A memory image whose display picture the test knows: byte (x, y) = (7x + 13y) mod 256.
+std::uint8_t known_byte(int x, int y) { return static_cast<std::uint8_t>((7 * x + 13 * y) % 256); }
+
+std::filesystem::path known_display_dump(const std::filesystem::path& dir) {
+  Memory m;
+  const AddressRange& pic = address_map(BandLayout::utah(), MemoryContents::display).range(Region::display_picture);
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; x += 2)
+      m.poke(static_cast<WordIndex>(pic.first / 2 + (y * 512 + x) / 2),
+             static_cast<std::uint16_t>(known_byte(x, y) | known_byte(x + 1, y) << 8));
+  const auto path = dir / "known.fb";
+  save_memory_image(m, path);
+  save_dump_description({"utah", MemoryContents::display, 0, std::nullopt}, path);
+  return path;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Waits (bounded, for slow sanitizer builds) until the log holds `text`.
+bool wait_for_log(const std::filesystem::path& log, const std::string& text, int seconds = 120) {
+  for (int k = 0; k < seconds * 20; ++k) {
+    if (read_text(log).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+int frames_in(const std::filesystem::path& log) {
+  const std::string text = read_text(log);
+  int n = 0;
+  for (std::size_t at = text.find("frame "); at != std::string::npos; at = text.find("frame ", at + 1)) ++n;
+  return n;
+}
+
+// User and system CPU time of a process so far, in clock ticks (/proc/PID/stat fields 14, 15).
+long cpu_ticks(pid_t pid) {
+  std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  stat = stat.substr(stat.rfind(')') + 2);  // after the command's name, which may hold spaces
+  std::istringstream fields(stat);
+  std::string field;
+  long utime = 0, stime = 0;
+  for (int k = 3; k <= 15 && fields >> field; ++k) {
+    if (k == 14) utime = std::stol(field);
+    if (k == 15) stime = std::stol(field);
+  }
+  return utime + stime;
+}
+
+// An idle window blocks on events: over three seconds it draws no frame and takes under 1 % of
+// a core, for a render held paused and for a memory image.
+TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
+  const auto dump = known_display_dump(dir.path());
+  const std::vector<std::vector<std::string>> runs = {
+      {"view", scene(), "--paused", "--print-frames", "--window", "500x400"},
+      {"view", dump.string(), "--print-frames", "--window", "500x400"}};
+  for (const auto& args : runs) {
+    const auto log = dir / "idle.log";
+    test::StartedProgram p(args, {}, log);
+    ASSERT_TRUE(p.started());
+    ASSERT_TRUE(wait_for_log(log, "frame 3\n")) << read_text(log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the frames after the first settle
+    const int frames = frames_in(log);
+    const long before = cpu_ticks(p.pid());
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    const long used = cpu_ticks(p.pid()) - before;
+    EXPECT_EQ(frames_in(log), frames) << "frames drawn while idle: " << args[1];
+    const double share = static_cast<double>(used) / (3.0 * static_cast<double>(sysconf(_SC_CLK_TCK)));
+    EXPECT_LT(share, 0.01) << args[1] << ": " << used << " ticks of CPU in 3 s";
+    p.signal(SIGTERM);
+    p.wait_for_exit();
+  }
+}
+
+TEST_F(ViewerWindow, RejectsContradictoryOptions) {
+  const auto dump = known_display_dump(dir.path());
+  const std::string shot = " --screenshot " + (dir / "s.png").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"view " + scene() + shot + " --when-paused", "--when-paused: nothing would pause the render"},
+      {"view " + scene() + shot + " --paused", "waits for the render to finish"},
+      {"view " + scene() + shot + " --when-done --watch 0400000", "waits for the render to finish"},
+      {"view " + dump.string() + shot + " --when-paused", "a memory image never pauses"},
+      {"view " + dump.string() + " --band 7 --contents planes", "--band 7: the layout has bands 0 to 3"},
+      {"view " + scene() + " --band 1", "--band and --contents describe a memory image"},
+      {"view " + dump.string() + " --compare difference", "--compare needs a --reference"},
+      {"view " + dump.string() + " --zoom 1/3", "--zoom 1/3: expected 1/4, 1/2 or a whole number"},
+      {"view " + dump.string() + " --keys plus,bogus", "--keys: unknown key 'bogus'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const test::ProgramRun r = test::run_fb76(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  }
+  // A description naming a band the layout does not have: its file and line.
+  std::ofstream(dump.string() + ".toml") << "layout = \"utah\"\ncontents = \"planes\"\nband = 9\n";
+  const test::ProgramRun r = test::run_fb76("view " + dump.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("known.fb.toml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("band 9 does not exist: the utah layout has bands 0 to 3"), std::string::npos) << r.output;
+}
+
+// The expected window picture of the known image at a placement: each device pixel shows the
+// picture pixel floor((device - corner) / zoom).
+int mismatches_at(const Screenshot& shot, const Placement& p, int canvas_width) {
+  int bad = 0;
+  for (int y = 0; y < shot.height; ++y)
+    for (int x = 0; x < canvas_width; ++x) {
+      const int ix = static_cast<int>(std::floor((x + 0.5 - p.x0) / p.zoom));
+      const int iy = static_cast<int>(std::floor((y + 0.5 - p.y0) / p.zoom));
+      if (ix < 0 || iy < 0 || ix >= 512 || iy >= 512) continue;
+      const std::uint8_t b = known_byte(ix, iy);
+      if (shot.at(x, y) != std::array<std::uint8_t, 3>{b, b, b} && ++bad <= 5)
+        ADD_FAILURE() << "window pixel (" << x << ", " << y << ") should show picture pixel (" << ix << ", " << iy << ")";
+    }
+  return bad;
+}
+
+int inspected_x(const std::string& output) {
+  const auto at = output.find("inspect: pixel (");
+  return at == std::string::npos ? -1 : std::stoi(output.substr(at + 16));
+}
+
+// + zooms about the cursor: the pixel the inspector reads under it is the same at 2 and at 4,
+// and the window shows the picture at the placement that keeps it there.
+TEST_F(ViewerWindow, ZoomsAboutTheCursor) {
+  const auto dump = known_display_dump(dir.path());
+  const std::string common = "view " + dump.string() + " --no-panel --window 600x500 --cursor 150,120 --print-inspection ";
+  const test::ProgramRun at2 = test::run_fb76(common + "--zoom 2 --screenshot " + (dir / "z2.png").string() + " --after-frames 4");
+  const test::ProgramRun at4 = test::run_fb76(common + "--zoom 2 --keys plus,plus --screenshot " + (dir / "z4.png").string() +
+                                              " --after-frames 4");
+  ASSERT_EQ(at2.status, 0) << at2.output;
+  ASSERT_EQ(at4.status, 0) << at4.output;
+  const auto line = [](const std::string& out) { return out.substr(out.find("inspect: pixel"), out.find('\n', out.find("inspect: pixel")) - out.find("inspect: pixel")); };
+  EXPECT_EQ(line(at2.output), line(at4.output));
+  // The screenshot: where the arithmetic of zoom_about puts the picture, exactly.
+  const WindowMetrics w{600, 500, 600, 500, 0};
+  Placement p = place_image(w, 512, 512, 2, 0, 0);
+  for (const double z : {3.0, 4.0}) {
+    const Pan pan = zoom_about(w, p, 512, 512, z, 150, 120);
+    p = place_image(w, 512, 512, z, pan.x, pan.y);
+  }
+  const Screenshot shot = read_png(dir / "z4.png");
+  EXPECT_EQ(mismatches_at(shot, p, 600), 0);
+  const int x = inspected_x(at4.output);
+  EXPECT_EQ(x, static_cast<int>(std::floor((150.0 - p.x0) / 4)));
+}
+
+// Below 1:1 a small window shows the whole 512x512 picture: at 1/2 by fitting, at 1/4 after -.
+TEST_F(ViewerWindow, ZoomsBelowOneToOne) {
+  const auto dump = known_display_dump(dir.path());
+  for (const auto& [keys, zoom] : {std::pair<std::string, double>{"", 0.5}, {" --keys minus", 0.25}}) {
+    const auto shot = dir / "small.png";
+    const test::ProgramRun r = test::run_fb76("view " + dump.string() + " --no-panel --window 400x300 --cursor 123,100" + keys +
+                                              " --screenshot " + shot.string() + " --after-frames 4");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const WindowMetrics w{400, 300, 400, 300, 0};
+    Placement p = place_image(w, 512, 512, 0.5, 0, 0);
+    if (zoom != 0.5) {
+      const Pan pan = zoom_about(w, p, 512, 512, zoom, 123, 100);
+      p = place_image(w, 512, 512, zoom, pan.x, pan.y);
+    }
+    EXPECT_EQ(p.width, static_cast<int>(512 * zoom));
+    EXPECT_EQ(mismatches_at(read_png(shot), p, 400), 0) << "zoom " << zoom;
+  }
+}
+
+// A content scale of 2 (faked: Xvfb reports 1): the window has twice the pixels, the panel is
+// twice as wide, and the picture at 1:1 is exact beside it.
+TEST_F(ViewerWindow, FollowsAContentScaleOfTwo) {
+  const auto dump = known_display_dump(dir.path());
+  const auto shot = dir / "scale2.png";
+  const test::ProgramRun r = test::run_fb76("view " + dump.string() + " --content-scale 2 --window 600x400 --zoom 1 --screenshot " +
+                                            shot.string() + " --after-frames 4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Screenshot s = read_png(shot);
+  ASSERT_EQ(s.width, 1200);
+  ASSERT_EQ(s.height, 800);
+  const WindowMetrics w{1200, 800, 1200, 800, 540};
+  EXPECT_EQ(mismatches_at(s, place_image(w, 512, 512, 1, 0, 0), 660), 0);
+  const auto canvas = s.at(640, 10), panel = s.at(680, 790);
+  EXPECT_NE(canvas, panel) << "the panel starts 540 pixels from the right";
+}
+
+// At zoom 16 each pixel carries its value in the dot font, exactly where label_dots puts it;
+// at 8, none.
+TEST_F(ViewerWindow, DrawsValueLabelsAtZoomSixteen) {
+  const auto dump = known_display_dump(dir.path());
+  for (const auto& [zoom, base] : {std::pair<int, NumberBase>{16, NumberBase::octal}, {16, NumberBase::decimal}, {8, NumberBase::octal}}) {
+    const auto shot = dir / "labels.png";
+    const test::ProgramRun r = test::run_fb76("view " + dump.string() + " --no-panel --window 400x300 --zoom " +
+                                              std::to_string(zoom) + (base == NumberBase::decimal ? " --decimal" : "") +
+                                              " --screenshot " + shot.string() + " --after-frames 4");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const Screenshot s = read_png(shot);
+    const Placement p = place_image(WindowMetrics{400, 300, 400, 300, 0}, 512, 512, zoom, 0, 0);
+    ValuePlane bytes;
+    bytes.largest = 255;
+    int labelled = 0, bad = 0;
+    for (int iy = 0; iy < 512; ++iy)
+      for (int ix = 0; ix < 512; ++ix) {
+        const int cx = p.x0 + ix * zoom, cy = p.y0 + iy * zoom;
+        if (cx < 0 || cy < 0 || cx + zoom > 400 || cy + zoom > 300) continue;
+        const std::uint8_t b = known_byte(ix, iy);
+        const std::uint8_t ink = b >= 128 ? 0 : 255;
+        std::vector<bool> dot(static_cast<std::size_t>(zoom * zoom));
+        if (zoom >= 16)
+          for (const LabelDot& d : label_dots(value_text(b, bytes, base), zoom))
+            for (int y = d.y; y < d.y + d.size; ++y)
+              for (int x = d.x; x < d.x + d.size; ++x) dot[static_cast<std::size_t>(y * zoom + x)] = true;
+        for (int y = 0; y < zoom; ++y)
+          for (int x = 0; x < zoom; ++x) {
+            const std::uint8_t v = dot[static_cast<std::size_t>(y * zoom + x)] ? ink : b;
+            bad += s.at(cx + x, cy + y) != std::array<std::uint8_t, 3>{v, v, v};
+          }
+        ++labelled;
+      }
+    EXPECT_GT(labelled, 10);
+    EXPECT_EQ(bad, 0) << "zoom " << zoom;
+  }
+}
+
+// The statistics of a known depth plane: three drawn words, of the whole plane and of a dragged
+// rectangle, printed as the panel shows them.
+TEST_F(ViewerWindow, PrintsTheStatisticsOfAKnownPlane) {
+  Memory m;
+  const AddressRange& d = plane(Region::depth_plane);
+  for (WordIndex i = d.first / 2; i <= d.last / 2; ++i) m.poke(i, 0xFFFF);
+  m.poke(static_cast<WordIndex>(pixel_address(d, 512, 10, 5) / 2), 100);
+  m.poke(static_cast<WordIndex>(pixel_address(d, 512, 11, 5) / 2), 1000);
+  m.poke(static_cast<WordIndex>(pixel_address(d, 512, 300, 100) / 2), 040000);
+  const auto dump = dir / "depth.fb";
+  save_memory_image(m, dump);
+  save_dump_description({"utah", MemoryContents::planes, 1, std::nullopt}, dump);
+  const std::string common = "view " + dump.string() + " --view depth --window 800x560 --print-statistics --screenshot " +
+                             (dir / "st.png").string() + " --after-frames 4";
+  const test::ProgramRun whole = test::run_fb76(common);
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  EXPECT_NE(whole.output.find("statistics: the whole depth plane\nstatistics: pixels 65536, drawn 3 (not 177777)\n"
+                              "statistics: min 000144, max 040000, mean 5828.000 (decimal)"),
+            std::string::npos) << whole.output;
+  const test::ProgramRun part = test::run_fb76(common + " --select 11,9,0,0 --decimal");
+  ASSERT_EQ(part.status, 0) << part.output;
+  EXPECT_NE(part.output.find("statistics: rectangle (0, 0) - (11, 9)\nstatistics: pixels 120, drawn 2 (not 65535)\n"
+                             "statistics: min 100, max 1000, mean 550.000 (decimal)"),
+            std::string::npos) << part.output;
+}
+
+// The difference with the picture itself is black everywhere; with one pixel changed in the
+// reference, that pixel alone shows, and the inspector there gives both values.
+TEST_F(ViewerWindow, ComparesWithAReferencePicture) {
+  const auto dump = known_display_dump(dir.path());
+  std::vector<std::uint8_t> bytes(512 * 512);
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x) bytes[static_cast<std::size_t>(y * 512 + x)] = known_byte(x, y);
+  export_png8(dir / "same.png", 512, 512, 1, bytes);
+  bytes[static_cast<std::size_t>(200 * 512 + 100)] = static_cast<std::uint8_t>(known_byte(100, 200) + 9);
+  export_png8(dir / "one.png", 512, 512, 1, bytes);
+  const Placement p = place_image(WindowMetrics{600, 600, 600, 600, 0}, 512, 512, 1, 0, 0);
+  for (const std::string reference : {"same.png", "one.png"}) {
+    const auto shot = dir / "diff.png";
+    const test::ProgramRun r = test::run_fb76("view " + dump.string() + " --reference " + (dir / reference).string() +
+                                              " --compare difference --no-panel --zoom 1 --window 600x600 --cursor " +
+                                              std::to_string(p.x0 + 100) + ".5," + std::to_string(p.y0 + 200) +
+                                              ".5 --print-inspection --screenshot " + shot.string() + " --after-frames 4");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const Screenshot s = read_png(shot);
+    int lit = 0;
+    for (int y = 0; y < 512; ++y)
+      for (int x = 0; x < 512; ++x)
+        if (s.at(p.x0 + x, p.y0 + y) != std::array<std::uint8_t, 3>{0, 0, 0}) {
+          ++lit;
+          EXPECT_TRUE(reference == "one.png" && x == 100 && y == 200) << reference << ": (" << x << ", " << y << ")";
+        }
+    const int m = known_byte(100, 200);
+    if (reference == "same.png") {
+      EXPECT_EQ(lit, 0);
+      EXPECT_NE(r.output.find("inspect: difference: 0"), std::string::npos) << r.output;
+    } else {
+      EXPECT_EQ(lit, 1);
+      EXPECT_NE(r.output.find("inspect: memory: display byte " + std::to_string(m) + "\ninspect: reference: display byte " +
+                              std::to_string(m + 9) + "\ninspect: difference: -9"),
+                std::string::npos) << r.output;
+    }
+  }
+}
+
+// Esc closes the help overlay first; a second Esc closes the window.
+TEST_F(ViewerWindow, EscClosesTheHelpFirst) {
+  const auto dump = known_display_dump(dir.path());
+  const auto shot = dir / "help.png";
+  const std::string common = "view " + dump.string() + " --no-panel --zoom 1 --window 600x600 --show-help --screenshot " +
+                             shot.string() + " --after-frames 6 --keys ";
+  const test::ProgramRun once = test::run_fb76(common + "esc");
+  ASSERT_EQ(once.status, 0) << once.output;
+  ASSERT_TRUE(std::filesystem::exists(shot)) << "one Esc closed the window";
+  Memory m;
+  load_memory_image(m, dump);
+  EXPECT_EQ(compare(read_png(shot), m, View::display, ViewSettings{}), 0) << "the help is closed";
+  std::filesystem::remove(shot);
+  const test::ProgramRun twice = test::run_fb76(common + "esc,esc");
+  EXPECT_EQ(twice.status, 0) << twice.output;
+  EXPECT_FALSE(std::filesystem::exists(shot)) << "the second Esc closes the window before the screenshot";
+}
+
+// A small scene of its own, rendered quickly, for the reload tests.
+std::filesystem::path write_small_scene(const std::filesystem::path& dir, const std::string& shade) {
+  const auto path = dir / "small.toml";
+  std::ofstream(path) << "[camera]\neye = [0.0, -20.0, 10.0]\nlook_at = [0.0, 8.0, 0.0]\nup = [0.0, 0.0, 1.0]\nfov = 40.0\n\n"
+                         "[light]\ndirection = [0.0, -0.3, 1.0]\nambient = 0.1\n\n[[object]]\npatches = \""
+                      << test::fixture("plane.txt").string() << "\"\nshade = " << shade << "\n";
+  return path;
+}
+
+std::unique_ptr<Memory> rendered(const std::filesystem::path& scene_path) {
+  auto m = std::make_unique<Memory>();
+  run_job(read_scene(scene_path), BandLayout::utah(), *m);
+  return m;
+}
+
+int differing(const Memory& a, const Memory& b) {
+  int n = 0;
+  for (WordIndex i = 0; i < a.size_words(); ++i) n += a.peek(i) != b.peek(i);
+  return n;
+}
+
+// Edited on disk while the window is open, the scene renders again: the memory then is the
+// edited scene's render.
+TEST_F(ViewerWindow, ReloadsTheSceneWhenItChanges) {
+  const auto scene_path = write_small_scene(dir.path(), "0.9");
+  const auto first = rendered(scene_path);
+  const auto log = dir / "reload.log", dump = dir / "reload.fb";
+  test::StartedProgram p({"view", scene_path.string(), "--after-reloads", "1", "--screenshot", (dir / "r.png").string(),
+                          "--when-done", "--dump", dump.string()}, {}, log);
+  ASSERT_TRUE(wait_for_log(log, "the render finished")) << read_text(log);
+  write_small_scene(dir.path(), "0.4");
+  ASSERT_TRUE(wait_for_log(log, "fb76: screenshot")) << read_text(log);
+  EXPECT_EQ(p.wait_for_exit(), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find("fb76: reloaded " + scene_path.string()), std::string::npos) << read_text(log);
+  Memory shown;
+  load_memory_image(shown, dump);
+  const auto edited = rendered(scene_path);
+  EXPECT_GT(differing(*first, *edited), 1000) << "the edit changes the picture";
+  EXPECT_EQ(differing(shown, *edited), 0);
+  EXPECT_NE(read_text(description_path(dump)).find("(written by fb76 view --dump)"), std::string::npos);
+}
+
+// An edit that does not read keeps the last picture, with the error (file:line) in the window.
+TEST_F(ViewerWindow, AnInvalidEditKeepsTheLastPicture) {
+  const auto scene_path = write_small_scene(dir.path(), "0.9");
+  const auto first = rendered(scene_path);
+  const auto log = dir / "bad.log", dump = dir / "bad.fb", shot = dir / "bad.png";
+  test::StartedProgram p({"view", scene_path.string(), "--no-panel", "--window", "700x600", "--after-reloads", "1",
+                          "--screenshot", shot.string(), "--when-done", "--dump", dump.string()}, {}, log);
+  ASSERT_TRUE(wait_for_log(log, "the render finished")) << read_text(log);
+  std::ofstream(scene_path) << "[camera]\neye = [0.0, -20.0\n";
+  ASSERT_TRUE(wait_for_log(log, "fb76: screenshot")) << read_text(log);
+  EXPECT_EQ(p.wait_for_exit(), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find(scene_path.string() + ":2"), std::string::npos) << read_text(log);
+  Memory shown;
+  load_memory_image(shown, dump);
+  EXPECT_EQ(differing(shown, *first), 0) << "the last good picture";
+  const Screenshot s = read_png(shot);
+  int banner = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) banner += s.at(x, y) == std::array<std::uint8_t, 3>{120, 20, 20};
+  EXPECT_GT(banner, 2000) << "the error is shown in the window";
 }
 
 }  // namespace

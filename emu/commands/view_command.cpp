@@ -180,7 +180,7 @@ void reject_contradictions(const ViewCommandOptions& o) {
                                   ? ScreenshotWhen::when_done : o.viewer.when;
   if (when == ScreenshotWhen::when_paused && !is_scene(o))
     throw CommandExit(2, "fb76: --when-paused: a memory image never pauses; take the screenshot with --after-frames N");
-  if (when == ScreenshotWhen::when_paused && !pauses)
+  if (when == ScreenshotWhen::when_paused && !pauses && !o.keys)  // --keys may pause it (Space, N, S)
     throw CommandExit(2, std::string("fb76: --when-paused: nothing would pause the render; add one of ") + pausing +
                              ", or use --when-done");
   if (when == ScreenshotWhen::when_done && pauses && is_scene(o))

@@ -159,6 +159,7 @@ class ViewerWindow {
   bool deposited_ = false;          // the scripted deposits are made
   std::size_t keys_done_ = 0;       // of the scripted keys
   int frames_ = 0;
+  int reloaded_at_frame_ = -1000;
   int redraw_ = kFramesAfterInput;  // frames still to draw whatever changes
   std::optional<FrameKey> drawn_;   // what the last frame was drawn from
   double inputs_seen_at_ = 0;
@@ -261,7 +262,9 @@ int ViewerWindow::run() {
     watch_inputs();
     const RunControl::Snapshot s = machine();
     print_end(s);
-    if (redraw_ > 0 || drawn_ != key_of(s) || screenshot_pending_) {
+    // A scripted screenshot or keys draw every frame until done (the window closes then).
+    const bool scripted = options_.when != ScreenshotWhen::never || keys_done_ < options_.keys.size();
+    if (redraw_ > 0 || drawn_ != key_of(s) || screenshot_pending_ || scripted) {
       redraw_ = std::max(0, redraw_ - 1);
       frame(s);
     }
@@ -301,6 +304,7 @@ void ViewerWindow::watch_inputs() {
 void ViewerWindow::reload() {
   if (!live_) return;
   redraw_ = kFramesAfterInput;
+  reloaded_at_frame_ = frames_;
   if (!live_->reload()) {
     std::cerr << "fb76: the scene does not read, the window keeps the last picture: " << live_->error() << std::endl;
     return;
@@ -339,6 +343,7 @@ bool ViewerWindow::scripted_shot_due(const RunControl::Snapshot& s) const {
   if (options_.when != ScreenshotWhen::never && frames_ + 1 < kSettleFrames) return false;
   if (keys_done_ < options_.keys.size()) return false;
   if (live_ && live_->reloads() < options_.after_reloads) return false;
+  if (frames_ < reloaded_at_frame_ + kSettleFrames) return false;  // the error's window lays itself out
   switch (options_.when) {
     case ScreenshotWhen::never: return false;
     case ScreenshotWhen::after_frames: return frames_ + 1 >= options_.after_frames;
@@ -637,7 +642,7 @@ void ViewerWindow::draw_view_section() {
     int c = static_cast<int>(compare_);
     ImGui::TextUnformatted("Compare (C)");
     for (int k = 0; k < 3; ++k) {
-      if (k) ImGui::SameLine();
+      if (k == 1) ImGui::SameLine();  // "difference" on a line of its own, so it is never cut off
       if (ImGui::RadioButton(compare_name(static_cast<Compare>(k)), &c, k)) compare_ = static_cast<Compare>(k);
     }
     if (!comparable(view_)) ImGui::TextDisabled("views 1 and 2 compare with the reference");

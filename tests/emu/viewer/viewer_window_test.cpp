@@ -465,21 +465,30 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
   const std::vector<std::vector<std::string>> runs = {
       {"view", scene(), "--paused", "--print-frames", "--window", "500x400"},
       {"view", dump.string(), "--print-frames", "--window", "500x400"}};
-  for (const auto& args : runs) {
-    const auto log = dir / "idle.log";
-    test::StartedProgram p(args, {}, log);
-    ASSERT_TRUE(p.started());
-    ASSERT_TRUE(wait_for_log(log, "frame 3\n")) << read_text(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the frames after the first settle
-    const int frames = frames_in(log);
-    const long before = cpu_ticks(p.pid());
-    std::this_thread::sleep_for(std::chrono::seconds(3));
-    const long used = cpu_ticks(p.pid()) - before;
-    EXPECT_EQ(frames_in(log), frames) << "frames drawn while idle: " << args[1];
+  // Both at once, over the same three seconds.
+  std::vector<std::unique_ptr<test::StartedProgram>> programs;
+  std::vector<std::filesystem::path> logs;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    logs.push_back(dir / ("idle-" + std::to_string(k) + ".log"));
+    programs.push_back(std::make_unique<test::StartedProgram>(runs[k], std::vector<std::string>{}, logs[k]));
+    ASSERT_TRUE(programs[k]->started());
+  }
+  for (const auto& log : logs) ASSERT_TRUE(wait_for_log(log, "frame 3\n")) << read_text(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the frames after the first settle
+  std::vector<int> frames;
+  std::vector<long> before;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    frames.push_back(frames_in(logs[k]));
+    before.push_back(cpu_ticks(programs[k]->pid()));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const long used = cpu_ticks(programs[k]->pid()) - before[k];
+    EXPECT_EQ(frames_in(logs[k]), frames[k]) << "frames drawn while idle: " << runs[k][1];
     const double share = static_cast<double>(used) / (3.0 * static_cast<double>(sysconf(_SC_CLK_TCK)));
-    EXPECT_LT(share, 0.01) << args[1] << ": " << used << " ticks of CPU in 3 s";
-    p.signal(SIGTERM);
-    p.wait_for_exit();
+    EXPECT_LT(share, 0.01) << runs[k][1] << ": " << used << " ticks of CPU in 3 s";
+    programs[k]->signal(SIGTERM);
+    programs[k]->wait_for_exit();
   }
 }
 

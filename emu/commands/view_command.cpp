@@ -6,10 +6,8 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "emu/band_scheduler.hpp"
 #include "emu/commands/command_exit.hpp"
 #include "emu/console_numbers.hpp"
 #include "emu/dump_description.hpp"
@@ -19,8 +17,6 @@
 #include "emu/viewer/viewer_window.hpp"
 #include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
-#include "renderer/scene_reader.hpp"
-#include "renderer/screen_scene.hpp"
 
 namespace fb76 {
 

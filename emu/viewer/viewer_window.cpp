@@ -905,7 +905,8 @@ void ViewerWindow::on_key(int key) {
 // statistics; a right click without a drag clears it.
 void ViewerWindow::on_mouse_button(int button, int action, int mods) {
   const bool select = button == GLFW_MOUSE_BUTTON_RIGHT || (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT));
-  if (select) {
+  // A rectangle ends with its button's release, whether Shift is still held or not.
+  if (select || (action == GLFW_RELEASE && selecting_)) {
     const auto at = cursor_pixel();
     if (action == GLFW_PRESS) {
       selecting_ = at.has_value(), dragged_ = false;

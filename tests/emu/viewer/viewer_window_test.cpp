@@ -474,7 +474,13 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
     ASSERT_TRUE(programs[k]->started());
   }
   for (const auto& log : logs) ASSERT_TRUE(wait_for_log(log, "frame 3\n")) << read_text(log);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the frames after the first settle
+  // Start-up is over once a whole second passes without a frame (the window's first events,
+  // the render thread's halt at its first write, come when a loaded machine gets to them).
+  for (int k = 0, settled = 0; k < 60 && settled < 1; ++k) {
+    const int a = frames_in(logs[0]), b = frames_in(logs[1]);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    settled = a == frames_in(logs[0]) && b == frames_in(logs[1]);
+  }
   std::vector<int> frames;
   std::vector<long> before;
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -482,13 +488,17 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
     before.push_back(cpu_ticks(programs[k]->pid()));
   }
   std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Both read before either window closes: a closing window moves the focus, an event for the other.
+  std::vector<long> used;
+  for (std::size_t k = 0; k < runs.size(); ++k) used.push_back(cpu_ticks(programs[k]->pid()) - before[k]);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const long used = cpu_ticks(programs[k]->pid()) - before[k];
     EXPECT_EQ(frames_in(logs[k]), frames[k]) << "frames drawn while idle: " << runs[k][1];
-    const double share = static_cast<double>(used) / (3.0 * static_cast<double>(sysconf(_SC_CLK_TCK)));
-    EXPECT_LT(share, 0.01) << runs[k][1] << ": " << used << " ticks of CPU in 3 s";
-    programs[k]->signal(SIGTERM);
-    programs[k]->wait_for_exit();
+    const double share = static_cast<double>(used[k]) / (3.0 * static_cast<double>(sysconf(_SC_CLK_TCK)));
+    EXPECT_LT(share, 0.01) << runs[k][1] << ": " << used[k] << " ticks of CPU in 3 s";
+  }
+  for (const auto& p : programs) {
+    p->signal(SIGTERM);
+    p->wait_for_exit();
   }
 }
 
@@ -521,10 +531,10 @@ TEST_F(ViewerWindow, RejectsContradictoryOptions) {
 
 // The expected window picture of the known image at a placement: each device pixel shows the
 // picture pixel floor((device - corner) / zoom).
-int mismatches_at(const Screenshot& shot, const Placement& p, int canvas_width) {
+int mismatches_at(const Screenshot& shot, const Placement& p, int canvas_width, int canvas_left = 0) {
   int bad = 0;
   for (int y = 0; y < shot.height; ++y)
-    for (int x = 0; x < canvas_width; ++x) {
+    for (int x = canvas_left; x < canvas_left + canvas_width; ++x) {
       const int ix = static_cast<int>(std::floor((x + 0.5 - p.x0) / p.zoom));
       const int iy = static_cast<int>(std::floor((y + 0.5 - p.y0) / p.zoom));
       if (ix < 0 || iy < 0 || ix >= 512 || iy >= 512) continue;
@@ -599,6 +609,19 @@ TEST_F(ViewerWindow, FollowsAContentScaleOfTwo) {
   EXPECT_EQ(mismatches_at(s, place_image(w, 512, 512, 1, 0, 0), 660), 0);
   const auto canvas = s.at(640, 10), panel = s.at(680, 790);
   EXPECT_NE(canvas, panel) << "the panel starts 540 pixels from the right";
+}
+
+// Docked at the left, the panel moves the canvas: the picture is exact beside it.
+TEST_F(ViewerWindow, DocksThePanelAtTheLeft) {
+  const auto dump = known_display_dump(dir.path());
+  const auto shot = dir / "left.png";
+  const test::ProgramRun r = test::run_fb76("view " + dump.string() + " --dock left --window 800x560 --zoom 1 --screenshot " +
+                                            shot.string() + " --after-frames 4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Screenshot s = read_png(shot);
+  const WindowMetrics w{800, 560, 800, 560, 270, true};
+  EXPECT_EQ(mismatches_at(s, place_image(w, 512, 512, 1, 0, 0), 530, 270), 0);
+  EXPECT_NE(s.at(5, 550), s.at(275, 2)) << "the panel at the left, the canvas's background beside it";
 }
 
 // At zoom 16 each pixel carries its value in the dot font, exactly where label_dots puts it;

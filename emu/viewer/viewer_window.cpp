@@ -54,7 +54,7 @@ std::optional<int> key_named(const std::string& name) {
 namespace {
 
 constexpr double kFrameSeconds = 1.0 / 60;  // the display refresh, never once per write
-constexpr double kInputPollSeconds = 0.25;  // how often the scene's files are looked at
+constexpr double kInputPollSeconds = 0.5;  // how often the scene's files are looked at
 constexpr int kPanelWidth = 270;            // screen coordinates at content scale 1
 constexpr int kFramesAfterInput = 3;        // Dear ImGui settles its layout over a few frames
 

@@ -444,9 +444,9 @@ int frames_in(const std::filesystem::path& log) {
   return n;
 }
 
-// User and system CPU time of a process so far, in clock ticks (/proc/PID/stat fields 14, 15).
-long cpu_ticks(pid_t pid) {
-  std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+// The user and system CPU time in a /proc stat file (fields 14, 15), in clock ticks.
+long thread_ticks(const std::filesystem::path& stat_file) {
+  std::string stat = read_text(stat_file);
   stat = stat.substr(stat.rfind(')') + 2);  // after the command's name, which may hold spaces
   std::istringstream fields(stat);
   std::string field;
@@ -456,6 +456,19 @@ long cpu_ticks(pid_t pid) {
     if (k == 15) stime = std::stol(field);
   }
   return utime + stime;
+}
+
+// User and system CPU time of a process so far, in clock ticks. Under ThreadSanitizer the
+// runtime's own background thread (unnamed, like the program's) takes about 1 % of a core in any
+// process, whatever it does (6 ticks in 5 s measured while the window was blocked in its wait,
+// its main thread taking none): there the window's own thread, the main one, is measured.
+long cpu_ticks(pid_t pid) {
+  const std::string proc = "/proc/" + std::to_string(pid);
+#if defined(__SANITIZE_THREAD__)
+  return thread_ticks(proc + "/task/" + std::to_string(pid) + "/stat");
+#else
+  return thread_ticks(proc + "/stat");
+#endif
 }
 
 // An idle window blocks on events: over three seconds it draws no frame and takes under 1 % of

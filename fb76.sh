@@ -7,16 +7,23 @@
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
 #                              debug, asan (AddressSanitizer + UndefinedBehaviorSanitizer) or
 #                              tsan (ThreadSanitizer); the viewer's tests run under xvfb-run
+#   ./fb76.sh fuzz [SECONDS]   build the libFuzzer targets of the readers (the fuzz preset, clang)
+#                              and run each in turn for SECONDS (default 60), niced, from the seeds
+#                              of fixtures/ and the corpus of earlier runs (build/fuzz/corpus);
+#                              what a target finds is kept in build/fuzz/findings/TARGET
+#                              (docs/robustness.md)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 packages=(cmake g++ make pkg-config libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
           libgtest-dev libbenchmark-dev libfftw3-dev fonts-dejavu-core
           libglfw3-dev libgl-dev libimgui-dev libgl1-mesa-dri xvfb xauth)
+# Only the fuzz verb needs these: Debian's clang 14 and its libFuzzer and sanitizer runtimes.
+fuzz_packages=(clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=() p
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -52,8 +59,32 @@ run_tests() {
   ctest --preset "$preset" -j2
 }
 
+fuzz() {
+  local seconds=${1:-60} status=0 target log
+  case "$seconds" in ''|*[!0-9]*) echo "fb76: fuzz SECONDS: expected a whole number of seconds, not '$seconds'" >&2; exit 2 ;; esac
+  build fuzz
+  tests/fuzz/make_seeds.sh build/fuzz/seeds
+  for target in scene patches dump render; do
+    mkdir -p "build/fuzz/corpus/$target" "build/fuzz/findings/$target"
+    log="build/fuzz/findings/$target/last-run.log"
+    echo "fb76: fuzzing $target for $seconds s (log: $log)"
+    # One target at a time, niced: the machine is shared. -timeout: seconds per input.
+    if nice -n 10 "build/fuzz/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
+         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
+         "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
+      grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 | sed 's/^/  /'
+    else
+      status=1
+      echo "fb76: fuzz target $target found a defect: see $log and build/fuzz/findings/$target" >&2
+      grep -E '^==[0-9]+==ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2
+    fi
+  done
+  return $status
+}
+
 case "${1:-}" in
   figures) install_missing; shift; figures "$@" ;;
   test) install_missing; shift; run_tests "$@" ;;
-  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan]" >&2; exit 2 ;;
+  fuzz) install_missing "${fuzz_packages[@]}"; shift; fuzz "$@" ;;
+  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan] | ./fb76.sh fuzz [SECONDS]" >&2; exit 2 ;;
 esac

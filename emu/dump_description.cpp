@@ -1,5 +1,6 @@
 #include "emu/dump_description.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -8,7 +9,9 @@
 #include "emu/address_map.hpp"
 #include "emu/layout_names.hpp"
 #include "framebuffer/output_set.hpp"
+#include "framebuffer/input_file.hpp"
 #include "renderer/input_error.hpp"
+#include "renderer/toml_file.hpp"
 
 namespace fb76 {
 
@@ -39,6 +42,19 @@ void check_ranges(const toml::table& t, const AddressMap& map, const std::filesy
                          contents_name(map.contents) + "): remove them, or correct layout and contents");
 }
 
+// near and far, both or neither: finite, far beyond near, their distance finite (the depth
+// codes' step), or the inspector would read words as infinite depths.
+std::optional<DepthMapping> depth_range(const toml::table& t, const std::filesystem::path& path) {
+  if (!t.contains("near") && !t.contains("far")) return std::nullopt;
+  const char* key = t.contains("near") ? "near" : "far";
+  const auto near = t["near"].value<double>(), far = t["far"].value<double>();
+  if (near && far && std::isfinite(*near) && std::isfinite(*far) && *far > *near && std::isfinite(*far - *near))
+    return DepthMapping{*near, *far};
+  throw InputError(path, static_cast<int>(t[key].node()->source().begin.line),
+                   "near and far must both be given, as finite numbers with far greater than near (the eye "
+                   "depths of depth codes 0 and 65534): correct them, or remove both");
+}
+
 }  // namespace
 
 std::filesystem::path description_path(const std::filesystem::path& dump) {
@@ -62,13 +78,10 @@ void save_dump_description(const DumpDescription& d, const std::filesystem::path
 
 std::optional<DumpDescription> load_dump_description(const std::filesystem::path& dump) {
   const auto path = description_path(dump);
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  toml::table t;
-  try {
-    t = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  }
+  if (path.native().find('\0') != std::string::npos) check_input_file(path);  // a NUL: refused, not cut short
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && !std::filesystem::is_symlink(path, ec)) return std::nullopt;
+  const toml::table t = read_toml_file(path);
   const auto line_of = [&t](const char* key) { return static_cast<int>(t[key].node()->source().begin.line); };
   DumpDescription d;
   if (t.contains("layout")) {
@@ -88,8 +101,7 @@ std::optional<DumpDescription> load_dump_description(const std::filesystem::path
     d.band = *band;
   }
   check_ranges(t, address_map(*layout_named(d.layout), d.contents), path);
-  const auto near = t["near"].value<double>(), far = t["far"].value<double>();
-  if (near && far && *far > *near) d.depth = DepthMapping{*near, *far};
+  d.depth = depth_range(t, path);
   return d;
 }
 

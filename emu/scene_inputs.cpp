@@ -4,17 +4,23 @@
 
 #include <toml++/toml.h>
 
+#include "framebuffer/output_file.hpp"
+#include "renderer/input_error.hpp"
+#include "renderer/toml_file.hpp"
+
 namespace fb76 {
 
 std::vector<std::filesystem::path> scene_inputs(const std::filesystem::path& scene) {
   toml::table root;
   try {
-    root = toml::parse_file(scene.string());
-  } catch (const toml::parse_error&) {
+    root = read_toml_file(scene);
+  } catch (const InputError&) {
+    return {};
+  } catch (const FileError&) {
     return {};
   }
   std::vector<std::filesystem::path> files;
-  // A stack rather than recursion: nesting is bounded by the parser, not by this walk.
+  // A stack rather than recursion, though read_toml_file bounds the nesting.
   std::vector<const toml::node*> pending = {&root};
   while (!pending.empty()) {
     const toml::node* node = pending.back();

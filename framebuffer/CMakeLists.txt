@@ -4,6 +4,7 @@ add_library(fb76_framebuffer
   band_layout.cpp
   file_identity.cpp
   film.cpp
+  input_file.cpp
   interruption.cpp
   memory.cpp
   memory_image.cpp

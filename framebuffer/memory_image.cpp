@@ -5,6 +5,7 @@
 #include <fstream>
 #include <vector>
 
+#include "framebuffer/input_file.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/output_set.hpp"
 
@@ -25,6 +26,7 @@ void save_memory_image(const Memory& memory, const std::filesystem::path& path) 
 }
 
 void load_memory_image(Memory& memory, const std::filesystem::path& path) {
+  check_input_file(path);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw FileError(path.string() + ": cannot read: " + std::strerror(errno));
   std::vector<char> bytes(memory.size_bytes());

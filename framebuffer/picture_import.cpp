@@ -1,27 +1,87 @@
 #include "framebuffer/picture_import.hpp"
 
+#include <algorithm>
+#include <memory>
+#include <string>
+
 #include <OpenImageIO/imageio.h>
 
+#include "framebuffer/input_file.hpp"
 #include "framebuffer/output_file.hpp"
 
 namespace fb76 {
 
-GreyPicture read_grey_picture(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw FileError(path.string() + ": cannot read the picture: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw FileError(path.string() + ": the picture is empty");
-  std::vector<float> all(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-    throw FileError(path.string() + ": cannot read the picture: " + in->geterror());
-  GreyPicture p{spec.width, spec.height, std::vector<float>(static_cast<std::size_t>(spec.width) * spec.height)};
-  const int c = spec.nchannels;
-  for (std::size_t i = 0; i < p.pixels.size(); ++i) {
-    const float* px = &all[i * c];
-    // Grey (with or without alpha) as it is; colour by luminance.
-    p.pixels[i] = c >= 3 ? 0.2126f * px[0] + 0.7152f * px[1] + 0.0722f * px[2] : px[0];
+namespace {
+
+// OpenImageIO's reason in one line: its error text repeats the reason in the words of each
+// layer (OIIO, then libpng), one line each.
+std::string first_line(std::string text) {
+  text.erase(std::min(text.find('\n'), text.size()));
+  return text.empty() ? "unknown error" : text;
+}
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
+  throw FileError(path.string() + ": cannot read the picture: " + why);
+}
+
+// Each error is taken (and cleared) where it is set, so that none is left pending: OpenImageIO
+// prints a pending error of a destroyed ImageInput, and keeps the per-thread one allocated.
+std::string consume_error(OIIO::ImageInput* in) {
+  std::string text = in ? in->geterror() : std::string();
+  const std::string global = OIIO::geterror();
+  return first_line(text.empty() ? global : text);
+}
+
+// The size the file claims, checked before a pixel is allocated.
+void check_size(const std::filesystem::path& path, const OIIO::ImageSpec& spec) {
+  const std::int64_t w = spec.width, h = spec.height;
+  if (w <= 0 || h <= 0 || spec.nchannels <= 0) throw FileError(path.string() + ": the picture is empty");
+  if (w > kMaxPictureSide || h > kMaxPictureSide || w * h > kMaxPicturePixels)
+    throw FileError(path.string() + ": the picture claims to be " + std::to_string(w) + "x" + std::to_string(h) +
+                    " pixels: fb76 reads pictures of at most " + std::to_string(kMaxPictureSide) +
+                    " pixels on a side and " + std::to_string(kMaxPicturePixels >> 20) +
+                    " million pixels in all (reduce it, or check that the file is not damaged)");
+}
+
+// Rows are read a band at a time and turned to grey at once: the memory grows with what the
+// file really holds, not with what its header claims.
+void read_rows(OIIO::ImageInput& in, const std::filesystem::path& path, GreyPicture& p) {
+  const OIIO::ImageSpec& spec = in.spec();
+  const int channels = std::min(spec.nchannels, 3);
+  const auto width = static_cast<std::size_t>(p.width);
+  constexpr int kRows = 64;
+  std::vector<float> rows(width * kRows * static_cast<std::size_t>(channels));
+  const bool tiled = spec.tile_width > 0;
+  if (tiled) rows.resize(width * static_cast<std::size_t>(p.height) * static_cast<std::size_t>(channels));
+  for (int y = 0; y < p.height; y += tiled ? p.height : kRows) {
+    const int y_end = tiled ? p.height : std::min(p.height, y + kRows);
+    const bool ok = tiled ? in.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, rows.data())
+                          : in.read_scanlines(0, 0, spec.y + y, spec.y + y_end, 0, 0, channels,
+                                              OIIO::TypeDesc::FLOAT, rows.data());
+    if (!ok) fail(path, consume_error(&in));
+    const std::size_t n = width * static_cast<std::size_t>(y_end - y);
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* px = &rows[i * static_cast<std::size_t>(channels)];
+      // Grey (with or without alpha) as it is; colour by luminance.
+      p.pixels.push_back(channels == 3 ? 0.2126f * px[0] + 0.7152f * px[1] + 0.0722f * px[2] : px[0]);
+    }
   }
+}
+
+}  // namespace
+
+GreyPicture read_grey_picture(const std::filesystem::path& path) {
+  check_input_file(path);
+  // The reader of the extension's format only: another reader's guess at a damaged file is
+  // no help, and the fewer readers a user's file reaches, the fewer libraries' defects.
+  OIIO::attribute("try_all_readers", 0);
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
+  if (!in) fail(path, consume_error(nullptr));
+  const OIIO::ImageSpec& spec = in->spec();
+  check_size(path, spec);
+  GreyPicture p{spec.width, spec.height, {}};
+  read_rows(*in, path, p);
+  if (!in->close()) fail(path, consume_error(in.get()));
   return p;
 }
 

@@ -17,7 +17,8 @@ add_library(fb76_renderer
   texture.cpp
   texture_filter.cpp
   texture_footprint.cpp
-  texture_sources.cpp)
+  texture_sources.cpp
+  toml_file.cpp)
 target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "framebuffer/input_file.hpp"
 #include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 
@@ -21,7 +22,7 @@ namespace {
 // The content lines of the file (comments and blank lines dropped), with their line numbers.
 class LineSource {
  public:
-  explicit LineSource(const std::filesystem::path& path) : path_(path), file_(path) {
+  explicit LineSource(const std::filesystem::path& path) : path_(path), file_(checked(path)) {
     if (!file_) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
   }
 
@@ -49,6 +50,11 @@ class LineSource {
   [[noreturn]] void fail(const std::string& what) const { throw InputError(path_, line_, what); }
 
  private:
+  static const std::filesystem::path& checked(const std::filesystem::path& path) {
+    check_input_file(path);
+    return path;
+  }
+
   static std::vector<std::string_view> split(std::string_view s) {
     std::vector<std::string_view> words;
     std::size_t i = 0;
@@ -101,28 +107,30 @@ std::vector<BezierPatch> read_newell_patches(const std::filesystem::path& path) 
   constexpr long kMaxCount = 1'000'000;
   LineSource src(path);
 
+  // The lists grow with the lines read, not with the counts claimed: a short file that claims a
+  // million patches costs no more memory than its lines.
   const long patch_count = read_count(src, "patches", kMaxCount);
-  std::vector<std::array<long, 16>> indices(static_cast<std::size_t>(patch_count));
+  std::vector<std::array<long, 16>> indices;
   // Indices are checked once the vertex count is known, so remember where each patch line was.
-  std::vector<int> index_lines(indices.size());
-  for (std::size_t p = 0; p < indices.size(); ++p) {
-    auto& patch = indices[p];
+  std::vector<int> index_lines;
+  for (long p = 0; p < patch_count; ++p) {
     const auto words = src.next("a patch line of 16 vertex indices");
-    index_lines[p] = src.line();
+    index_lines.push_back(src.line());
     if (words.size() != 16)
       src.fail("expected 16 vertex indices on a patch line, found " + std::to_string(words.size()));
+    auto& patch = indices.emplace_back();
     for (int k = 0; k < 16; ++k) patch[k] = parse_integer(src, words[k], "a vertex index");
   }
 
   const long vertex_count = read_count(src, "vertices", kMaxCount);
-  std::vector<Vec3> vertices(static_cast<std::size_t>(vertex_count));
-  for (auto& v : vertices) {
+  std::vector<Vec3> vertices;
+  for (long n = 0; n < vertex_count; ++n) {
     const auto words = src.next("a vertex line 'x y z'");
     if (words.size() != 3)
       src.fail("expected 3 coordinates 'x y z' on a vertex line, found " +
                std::to_string(words.size()));
-    v = Vec3(parse_coordinate(src, words[0]), parse_coordinate(src, words[1]),
-             parse_coordinate(src, words[2]));
+    vertices.emplace_back(parse_coordinate(src, words[0]), parse_coordinate(src, words[1]),
+                          parse_coordinate(src, words[2]));
   }
   src.expect_end();
 

@@ -13,7 +13,8 @@
 
 namespace fb76 {
 
-// Throws InputError naming the file and line for any malformed content.
+// Throws InputError naming the file and line for any malformed content, FileError when the
+// path is no regular file (framebuffer/input_file.hpp).
 std::vector<BezierPatch> read_newell_patches(const std::filesystem::path& path);
 
 // Writes patches in the same format (every control point its own vertex), with a comment

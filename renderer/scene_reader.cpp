@@ -1,6 +1,7 @@
 #include "renderer/scene_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 #include <string>
@@ -11,6 +12,7 @@
 #include "framebuffer/picture_import.hpp"
 #include "renderer/input_error.hpp"
 #include "renderer/newell_format.hpp"
+#include "renderer/toml_file.hpp"
 
 namespace fb76 {
 
@@ -74,11 +76,17 @@ class TableReader {
       fail(node, where(key) + " must be from " + format(lo) + " to " + format(hi));
     return x;
   }
+  // A limit as a reader writes it: 0.01, 179, 1e6, 1e-9, 1e30 (not 1000000000000000019884624838656).
   static std::string format(Real x) {
-    std::string s = std::to_string(x);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (s.back() == '.') s.pop_back();
-    return s;
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    std::string s = text;
+    const std::size_t e = s.find('e');
+    if (e == std::string::npos) return s;
+    std::string exponent = s.substr(e + 1);
+    const bool negative = exponent[0] == '-';
+    exponent.erase(0, exponent.find_first_not_of("+-0"));
+    return s.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
   }
 
   const std::filesystem::path& file_;
@@ -182,6 +190,18 @@ Environment read_environment(const std::filesystem::path& file, const toml::tabl
   return env;
 }
 
+// The patch file an object names; its errors say which scene line named it.
+std::vector<BezierPatch> read_patches(const TableReader& r, const std::filesystem::path& path,
+                                      const std::string& object_context) {
+  try {
+    return read_newell_patches(path);
+  } catch (const InputError& e) {
+    r.fail_at("patches", "the patch file of " + object_context + ": " + e.what());
+  } catch (const FileError& e) {
+    r.fail_at("patches", "the patch file of " + object_context + ": " + e.what());
+  }
+}
+
 Mat4 object_transform(const TableReader& r) {
   const Vec3 translate = r.vector("translate", Vec3(0));
   const Vec3 rotate = r.vector("rotate", Vec3(0)) * (std::numbers::pi / 180);
@@ -247,8 +267,7 @@ SceneObject read_object(const std::filesystem::path& file, const toml::table& t,
   object.glossiness = r.number("glossiness", 0, 0, 1);
   object.exponent = r.number("exponent", 60, 0, 1e6);
   object.reflectivity = r.number("reflectivity", 0, 0, 1);
-  const std::filesystem::path patch_file = file.parent_path() / name;
-  object.patches = read_newell_patches(patch_file);
+  object.patches = read_patches(r, file.parent_path() / name, context);
   if (const toml::node* texture = t.get("texture")) object.texture = read_texture(file, *texture, context);
   const Mat4 world_from_object = object_transform(r);
   for (BezierPatch& patch : object.patches)
@@ -259,12 +278,7 @@ SceneObject read_object(const std::filesystem::path& file, const toml::table& t,
 }  // namespace
 
 Scene read_scene(const std::filesystem::path& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  }
+  const toml::table root = read_toml_file(path);
   TableReader top(path, root, "the scene", {"camera", "light", "object", "environment"});
 
   Scene scene;

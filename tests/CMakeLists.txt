@@ -22,10 +22,12 @@ add_executable(fb76_tests
   emu/viewer/view_mapping_test.cpp
   emu/viewer/viewport_test.cpp
   framebuffer/band_layout_test.cpp
+  framebuffer/input_file_test.cpp
   framebuffer/memory_image_test.cpp
   framebuffer/memory_test.cpp
   framebuffer/output_set_test.cpp
   framebuffer/picture_export_test.cpp
+  framebuffer/picture_import_test.cpp
   framebuffer/word_test.cpp
   renderer/accuracy_test.cpp
   renderer/anamorph_test.cpp
@@ -39,10 +41,19 @@ add_executable(fb76_tests
   renderer/texture_filter_test.cpp
   renderer/texture_sources_test.cpp
   renderer/textured_teapot_test.cpp
-  support/reference_tracer.cpp)
+  renderer/toml_file_test.cpp
+  support/reference_tracer.cpp
+  # The fuzz targets' findings, replayed through the targets themselves (docs/robustness.md).
+  fuzz/fuzz_regressions_test.cpp
+  fuzz/fuzz_files.cpp
+  fuzz/dump_fuzzer.cpp
+  fuzz/patches_fuzzer.cpp
+  fuzz/render_fuzzer.cpp
+  fuzz/scene_fuzzer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)
 target_compile_definitions(fb76_tests PRIVATE
+  FB76_FUZZ_REPLAY
   FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FB76_BINARY="$<TARGET_FILE:fb76>")
 add_dependencies(fb76_tests fb76)

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -54,6 +55,44 @@ TEST(DumpDescription, MalformedDescriptionNamesTheLine) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "m.fb.toml").string() + ":2: contents must be \"planes\" or \"display\"");
+  }
+}
+
+// near and far that are no depth range (one without the other, infinite, far before near, or
+// too far apart for a code step) were taken silently, or dropped; they are errors now.
+TEST(DumpDescription, ADepthRangeThatIsNoneNamesTheLine) {
+  test::TempDir dir;
+  const std::string expected =
+      ": near and far must both be given, as finite numbers with far greater than near (the eye depths of "
+      "depth codes 0 and 65534): correct them, or remove both";
+  for (const std::string& range : {std::string("near = 1.0\n"), std::string("near = 2.0\nfar = 1.0\n"),
+                                   std::string("near = -inf\nfar = 1.0\n"), std::string("near = 1.0\nfar = nan\n"),
+                                   std::string("near = -1.7e308\nfar = 1.7e308\n"), std::string("near = 1\nfar = \"x\"\n")}) {
+    SCOPED_TRACE(range);
+    std::ofstream(dir / "m.fb.toml") << "layout = \"utah\"\n" << range;
+    try {
+      load_dump_description(dir / "m.fb");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), (dir / "m.fb.toml").string() + ":2" + expected);
+    }
+  }
+}
+
+TEST(DumpDescription, ADescriptionThatIsAFolderIsRefused) {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir / "m.fb.toml");
+  EXPECT_THROW(load_dump_description(dir / "m.fb"), FileError);
+}
+
+TEST(DumpDescription, NestingBeyondTheBoundIsRefusedWithTheLine) {
+  test::TempDir dir;
+  std::ofstream(dir / "m.fb.toml") << "layout = \"utah\"\nx = " << std::string(1000, '[') << std::string(1000, ']') << "\n";
+  try {
+    load_dump_description(dir / "m.fb");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "m.fb.toml").string() + ":2: tables, dotted keys", 0), 0u) << e.what();
   }
 }
 

@@ -33,5 +33,18 @@ TEST(SceneInputs, IgnoreStringsThatNameNoFileAndAMalformedScene) {
   EXPECT_TRUE(scene_inputs(dir / "bad.toml").empty());
 }
 
+// Before the nesting bound this crashed in toml++ (exit 139) before the scene reader could
+// report it; now it is refused like any malformed scene.
+TEST(SceneInputs, ASceneNestedAHundredThousandDeepIsMalformedNotACrash) {
+  test::TempDir dir;
+  std::ofstream file(dir / "deep.toml");
+  file << "x";
+  for (int k = 0; k < 100000; ++k) file << ".x";
+  file << " = \"s.toml\"\n";
+  file.close();
+  std::ofstream(dir / "s.toml") << "";
+  EXPECT_TRUE(scene_inputs(dir / "deep.toml").empty());
+}
+
 }  // namespace
 }  // namespace fb76

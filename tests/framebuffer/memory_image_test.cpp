@@ -70,5 +70,17 @@ TEST(MemoryImage, UnwritablePathIsAnErrorAndLeavesNoFile) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+TEST(MemoryImage, AFolderOrADeviceIsRefusedForWhatItIs) {
+  test::TempDir dir;
+  Memory m;
+  try {
+    load_memory_image(m, dir.path());
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": is a directory, not a file");
+  }
+  EXPECT_THROW(load_memory_image(m, "/dev/zero"), FileError);  // it would read 256 KiB of zeros
+}
+
 }  // namespace
 }  // namespace fb76

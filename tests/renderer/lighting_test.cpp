@@ -312,7 +312,7 @@ TEST_F(LightingErrors, ParametersOutOfRangeNameTheLine) {
 
 TEST_F(LightingErrors, UnreadableEnvironmentNamesTheFileAndReason) {
   const std::string e = read(object + "[environment]\nfile = \"missing.png\"\n");
-  EXPECT_NE(e.find("s.toml:6: environment " + (dir / "missing.png").string() + ": cannot read the picture: Could not open file"),
+  EXPECT_NE(e.find("s.toml:6: environment " + (dir / "missing.png").string() + ": cannot read: No such file or directory"),
             std::string::npos) << e;
 }
 

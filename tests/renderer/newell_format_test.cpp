@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
@@ -84,9 +85,29 @@ TEST(NewellFormat, MissingFileNamesIt) {
   try {
     read_newell_patches("no/such/teapot.txt");
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const FileError& e) {
     EXPECT_STREQ(e.what(), "no/such/teapot.txt: cannot read: No such file or directory");
   }
+}
+
+TEST(NewellFormat, AFolderOrADeviceIsRefusedForWhatItIs) {
+  test::TempDir dir;
+  EXPECT_THROW(read_newell_patches(dir.path()), FileError);
+  EXPECT_THROW(read_newell_patches("/dev/zero"), FileError);
+}
+
+// A fuzz finding: counts claimed by a short file made the reader allocate for all of them
+// (a 10-byte file claiming a million patches took 128 MiB) before finding the end of the file.
+TEST(NewellFormat, AShortFileClaimingAMillionPatchesEndsAtItsEnd) {
+  EXPECT_EQ(error_of("1000000
+"), "1: unexpected end of file: expected a patch line of 16 vertex indices");
+  std::string one_patch = "1
+";
+  for (int k = 1; k <= 16; ++k) one_patch += "1 ";
+  EXPECT_EQ(error_of(one_patch + "
+1000000
+0 0 0
+"), "4: unexpected end of file: expected a vertex line 'x y z'");
 }
 
 }  // namespace

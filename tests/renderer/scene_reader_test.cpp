@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "framebuffer/output_file.hpp"
 #include "renderer/input_error.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
@@ -93,20 +94,53 @@ TEST_F(SceneErrors, TomlSyntaxErrorNamesTheLine) {
   EXPECT_EQ(e.substr(0, 3), "3: ") << e;
 }
 
-TEST_F(SceneErrors, ABrokenPatchFileIsNamedItself) {
+TEST_F(SceneErrors, ABrokenPatchFileIsNamedWithTheSceneLineThatNamesIt) {
   std::ofstream(dir / "broken.txt") << "2\n1 2\n";
-  try {
-    std::ofstream(dir / "scene.toml") << camera << "[[object]]\npatches = \"broken.txt\"\n";
-    read_scene(dir / "scene.toml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "broken.txt").string() +
-                                         ":2: expected 16 vertex indices on a patch line, found 2");
-  }
+  EXPECT_EQ(error_of(camera + "[[object]]\nshade = 0.5\npatches = \"broken.txt\"\n"),
+            "5: the patch file of [[object]] number 1: " + (dir / "broken.txt").string() +
+                ":2: expected 16 vertex indices on a patch line, found 2");
 }
 
-TEST(SceneReader, MissingSceneFileIsAnError) {
-  EXPECT_THROW(read_scene("no/such/scene.toml"), InputError);
+TEST_F(SceneErrors, AFolderOrADeviceAsAnInputSaysWhatItIs) {
+  std::filesystem::create_directory(dir / "folder");
+  EXPECT_EQ(error_of(camera + "[[object]]\npatches = \"folder\"\n"),
+            "4: the patch file of [[object]] number 1: " + (dir / "folder").string() + ": is a directory, not a file");
+  EXPECT_EQ(error_of(camera + object + "[object.texture]\nfile = \"/dev/zero\"\n"),
+            "6: texture /dev/zero: is not a regular file but a device: fb76 reads only files");
+  EXPECT_EQ(error_of(camera + object + "[environment]\nfile = \"folder\"\n"),
+            "6: environment " + (dir / "folder").string() + ": is a directory, not a file");
+}
+
+TEST_F(SceneErrors, ANulInAFileNameIsRefusedNotCutShort) {
+  // teapot.txt exists: cut at the NUL, the name would read it.
+  EXPECT_EQ(error_of(camera + "[[object]]\npatches = \"teapot.txt\\u0000.bak\"\n"),
+            "4: the patch file of [[object]] number 1: " + (dir / "teapot.txt").string() +
+                "\\0.bak: the file name holds a NUL character (\\0), which no file name can: correct the name");
+}
+
+TEST_F(SceneErrors, LimitsAreWrittenAsAReaderWritesThem) {
+  EXPECT_EQ(error_of(camera + "height = 0\n" + object), "3: 'height' in [camera] must be from 1e-9 to 1e30");
+  EXPECT_EQ(error_of(camera + "near = 1e31\n" + object), "3: 'near' in [camera] must be from -1e30 to 1e30");
+  EXPECT_EQ(error_of(camera + object + "exponent = 2e6\n"), "5: 'exponent' in [[object]] number 1 must be from 0 to 1e6");
+}
+
+// A fuzz finding (exit 139 before): toml++ builds a table of 100,000 levels and overflows the
+// stack; the reader refuses it first.
+TEST_F(SceneErrors, TablesNestedAHundredThousandDeepAreRefusedWithTheLine) {
+  std::string header = "[a";
+  for (int k = 1; k < 100000; ++k) header += ".a";
+  EXPECT_EQ(error_of(camera + object + header + "]\n"),
+            "5: tables, dotted keys, inline tables and arrays nest more than 64 levels deep here: fb76's files "
+            "need no more than 4");
+}
+
+TEST(SceneReader, AMissingSceneFileIsAnErrorNamingIt) {
+  try {
+    read_scene("no/such/scene.toml");
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_STREQ(e.what(), "no/such/scene.toml: cannot read: No such file or directory");
+  }
 }
 
 }  // namespace

@@ -127,8 +127,8 @@ class TextureErrors : public ::testing::Test {
 
 TEST_F(TextureErrors, MissingTextureNamesTheFileAndTheReason) {
   const std::string e = error_of("file = \"nowhere.png\"\n");
-  EXPECT_NE(e.find("s.toml:6: texture " + (dir / "nowhere.png").string() + ": cannot read the picture:"), std::string::npos) << e;
-  EXPECT_NE(e.find("Could not open file"), std::string::npos) << e;  // OpenImageIO's reason
+  EXPECT_NE(e.find("s.toml:6: texture " + (dir / "nowhere.png").string() + ": cannot read: No such file or directory"),
+            std::string::npos) << e;
 }
 
 TEST_F(TextureErrors, UnreadableTextureNamesTheFile) {

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Seed corpora of the fuzz targets (docs/robustness.md), into DIR/<target>/ (default
+# build/fuzz/seeds): every scene of fixtures/scenes with its first patch file and its first
+# picture as the parts of one input (tests/fuzz/fuzz_files.hpp), the scene's file names changed
+# to the parts' names; every patch file of fixtures/; the dump descriptions of tests/fuzz/seeds
+# each with words of a band's planes. The findings kept in tests/fuzz/regressions join them.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+out=${1:-build/fuzz/seeds}
+sep=$'\n----8<----\n'
+rm -rf "$out"
+mkdir -p "$out"/{scene,patches,dump,render}
+
+for scene in fixtures/scenes/*.toml; do
+  name=$(basename "$scene" .toml)
+  patches=$(sed -n 's/^patches *= *"\([^"]*\)".*/\1/p' "$scene" | head -1)
+  picture=$(sed -n 's/^file *= *"\([^"]*\)".*/\1/p' "$scene" | head -1)
+  {
+    sed -e 's/^patches *= *"[^"]*"/patches = "patches.txt"/' -e 's/^file *= *"[^"]*"/file = "picture.png"/' "$scene"
+    printf '%s' "$sep"
+    cat "fixtures/scenes/$patches"
+    printf '%s' "$sep"
+    [ -n "$picture" ] && cat "fixtures/scenes/$picture"
+  } > "$out/scene/$name"
+  cp "$out/scene/$name" "$out/render/$name"
+done
+for patches in fixtures/*.txt; do
+  cp "$patches" "$out/patches/$(basename "$patches" .txt)"
+done
+for description in tests/fuzz/seeds/dump/*.toml; do
+  { cat "$description"; printf '%s' "$sep"; cat tests/fuzz/seeds/dump/planes-words.bin; } \
+    > "$out/dump/$(basename "$description" .toml)"
+done
+for target in scene patches dump render; do
+  [ -d "tests/fuzz/regressions/$target" ] && cp tests/fuzz/regressions/$target/* "$out/$target/" 2>/dev/null || true
+done
+echo "fb76: seed corpora in $out: $(ls "$out"/scene | wc -l) scenes, $(ls "$out"/patches | wc -l) patch files, $(ls "$out"/dump | wc -l) dumps"

@@ -1,6 +1,10 @@
 #include "framebuffer/picture_import.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -43,6 +47,32 @@ void check_size(const std::filesystem::path& path, const OIIO::ImageSpec& spec) 
                     " million pixels in all (reduce it, or check that the file is not damaged)");
 }
 
+// A PNG must hold every chunk it starts, up to IEND. OpenImageIO's PNG reader meets a file that
+// ends early in its libpng read callback, which leaves a string behind when libpng jumps out of
+// it (LeakSanitizer: 31 bytes); the chunks' lengths say beforehand whether that can happen.
+void check_png_chunks(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::array<unsigned char, 8> head{};
+  static constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (!file.read(reinterpret_cast<char*>(head.data()), 8) || head != kSignature) return;  // the reader says what it is
+  const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+  std::uint64_t at = 8;
+  while (true) {
+    file.seekg(static_cast<std::streamoff>(at));
+    if (!file.read(reinterpret_cast<char*>(head.data()), 8))
+      fail(path, "the PNG file is truncated: it ends after " + std::to_string(at) + " bytes, before its IEND chunk");
+    const std::uint64_t length = (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
+    std::string type(reinterpret_cast<const char*>(head.data()) + 4, 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    if (at + 12 + length > size)
+      fail(path, "the PNG file is truncated: it ends inside its " + type + " chunk, at byte " + std::to_string(size) +
+                     " of " + std::to_string(at + 12 + length));
+    if (type == "IEND") return;
+    at += 12 + length;
+  }
+}
+
 // Rows are read a band at a time and turned to grey at once: the memory grows with what the
 // file really holds, not with what its header claims.
 void read_rows(OIIO::ImageInput& in, const std::filesystem::path& path, GreyPicture& p) {
@@ -72,6 +102,7 @@ void read_rows(OIIO::ImageInput& in, const std::filesystem::path& path, GreyPict
 
 GreyPicture read_grey_picture(const std::filesystem::path& path) {
   check_input_file(path);
+  check_png_chunks(path);
   // The reader of the extension's format only: another reader's guess at a damaged file is
   // no help, and the fewer readers a user's file reaches, the fewer libraries' defects.
   OIIO::attribute("try_all_readers", 0);

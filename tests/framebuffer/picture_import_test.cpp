@@ -87,6 +87,14 @@ TEST(PictureImport, AFileShorterThanItsClaimIsOneLineOfErrorAndLeavesNoneBehind)
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     EXPECT_EQ(OIIO::geterror(), "") << "an error left pending in OpenImageIO";
   }
+  // Found before OpenImageIO reads it, whose PNG reader leaks when a file ends early.
+  EXPECT_NE(error_of(truncated).find(": the PNG file is truncated: it ends inside its IDAT chunk, at byte 300 of "),
+            std::string::npos)
+      << error_of(truncated);
+  std::ofstream(dir / "no-end.png", std::ios::binary) << png_claiming(4, 4).substr(0, 8 + 25);
+  EXPECT_EQ(error_of(dir / "no-end.png"), (dir / "no-end.png").string() +
+                                              ": cannot read the picture: the PNG file is truncated: it ends after 33 "
+                                              "bytes, before its IEND chunk");
 }
 
 TEST(PictureImport, RefusesAFolderAndADevice) {

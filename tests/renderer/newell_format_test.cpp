@@ -99,15 +99,10 @@ TEST(NewellFormat, AFolderOrADeviceIsRefusedForWhatItIs) {
 // A fuzz finding: counts claimed by a short file made the reader allocate for all of them
 // (a 10-byte file claiming a million patches took 128 MiB) before finding the end of the file.
 TEST(NewellFormat, AShortFileClaimingAMillionPatchesEndsAtItsEnd) {
-  EXPECT_EQ(error_of("1000000
-"), "1: unexpected end of file: expected a patch line of 16 vertex indices");
-  std::string one_patch = "1
-";
+  EXPECT_EQ(error_of("1000000\n"), "1: unexpected end of file: expected a patch line of 16 vertex indices");
+  std::string one_patch = "1\n";
   for (int k = 1; k <= 16; ++k) one_patch += "1 ";
-  EXPECT_EQ(error_of(one_patch + "
-1000000
-0 0 0
-"), "4: unexpected end of file: expected a vertex line 'x y z'");
+  EXPECT_EQ(error_of(one_patch + "\n1000000\n0 0 0\n"), "4: unexpected end of file: expected a vertex line 'x y z'");
 }
 
 }  // namespace

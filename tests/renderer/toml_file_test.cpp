@@ -45,11 +45,13 @@ TEST(TomlNesting, CountsTablesKeysInlineTablesAndArraysTogether) {
   const std::string header = "[" + repeated("t", 32, ".") + "]\n";
   EXPECT_EQ(nesting_error(header + repeated("k", 32, ".") + " = 1\n"), "");
   EXPECT_EQ(nesting_error(header + repeated("k", 32, ".") + " = [1]\n"), "2" + kTooDeep);
-  EXPECT_EQ(nesting_error("a = " + std::string(64, '[') + std::string(64, ']') + "\n"), "");
-  EXPECT_EQ(nesting_error("a = " + std::string(65, '[') + std::string(65, ']') + "\n"), "1" + kTooDeep);
+  // The key is a level, each array one more.
+  EXPECT_EQ(nesting_error("a = " + std::string(63, '[') + std::string(63, ']') + "\n"), "");
+  EXPECT_EQ(nesting_error("a = " + std::string(64, '[') + std::string(64, ']') + "\n"), "1" + kTooDeep);
   EXPECT_EQ(nesting_error("a = " + repeated("{ b = ", 64, "") + "1" + std::string(64, '}') + "\n"),
             "1" + kTooDeep);
-  EXPECT_EQ(nesting_error("a = [\n" + repeated("{ " + repeated("k", 62, ".") + " = 1 }", 3, ",\n") + "\n]\n"),
+  // a, its array and each inline table: 3 levels, and 61 of the inner key: 64.
+  EXPECT_EQ(nesting_error("a = [\n" + repeated("{ " + repeated("k", 61, ".") + " = 1 }", 3, ",\n") + "\n]\n"),
             "");
   EXPECT_EQ(nesting_error("a = [\n{ x = 1 },\n{ " + repeated("k", 63, ".") + " = 1 }\n]\n"), "3" + kTooDeep);
 }

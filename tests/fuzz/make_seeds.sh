@@ -20,7 +20,7 @@ for scene in fixtures/scenes/*.toml; do
     printf '%s' "$sep"
     cat "fixtures/scenes/$patches"
     printf '%s' "$sep"
-    [ -n "$picture" ] && cat "fixtures/scenes/$picture"
+    if [ -n "$picture" ]; then cat "fixtures/scenes/$picture"; fi
   } > "$out/scene/$name"
   cp "$out/scene/$name" "$out/render/$name"
 done
@@ -34,4 +34,4 @@ done
 for target in scene patches dump render; do
   [ -d "tests/fuzz/regressions/$target" ] && cp tests/fuzz/regressions/$target/* "$out/$target/" 2>/dev/null || true
 done
-echo "fb76: seed corpora in $out: $(ls "$out"/scene | wc -l) scenes, $(ls "$out"/patches | wc -l) patch files, $(ls "$out"/dump | wc -l) dumps"
+echo "fb76: seed corpora in $out (with the kept findings): $(ls "$out"/scene | wc -l) scene inputs, $(ls "$out"/patches | wc -l) patch files, $(ls "$out"/dump | wc -l) dumps, $(ls "$out"/render | wc -l) renders"

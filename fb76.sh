@@ -60,7 +60,7 @@ run_tests() {
 }
 
 fuzz() {
-  local seconds=${1:-60} status=0 target log
+  local seconds=${1:-60} status=0 target log tmp
   case "$seconds" in ''|*[!0-9]*) echo "fb76: fuzz SECONDS: expected a whole number of seconds, not '$seconds'" >&2; exit 2 ;; esac
   build fuzz
   tests/fuzz/make_seeds.sh build/fuzz/seeds
@@ -68,8 +68,11 @@ fuzz() {
     mkdir -p "build/fuzz/corpus/$target" "build/fuzz/findings/$target"
     log="build/fuzz/findings/$target/last-run.log"
     echo "fb76: fuzzing $target for $seconds s (log: $log)"
-    # One target at a time, niced: the machine is shared. -timeout: seconds per input.
-    if nice -n 10 "build/fuzz/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
+    # One target at a time, niced: the machine is shared. -timeout: seconds per input. The
+    # inputs' files go to a folder of this run's on a tmpfs where there is one (several times
+    # faster than a disk), removed afterwards (libFuzzer ends without running destructors).
+    tmp=$(mktemp -d "$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/fb76-fuzz.XXXXXX")
+    if TMPDIR="$tmp" nice -n 10 "build/fuzz/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
          -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
          "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
       grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 | sed 's/^/  /'
@@ -78,6 +81,7 @@ fuzz() {
       echo "fb76: fuzz target $target found a defect: see $log and build/fuzz/findings/$target" >&2
       grep -E '^==[0-9]+==ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2
     fi
+    rm -rf "$tmp"
   done
   return $status
 }

@@ -70,7 +70,7 @@ run_tests() {
 
 fuzz() {
   local seconds=${1:-60} status=0 target log tmp
-  case "$seconds" in ''|*[!0-9]*) echo "fb76: fuzz SECONDS: expected a whole number of seconds, not '$seconds'" >&2; exit 2 ;; esac
+  case "$seconds" in ''|*[!0-9]*|0) echo "fb76: fuzz SECONDS: expected a whole number of seconds above 0, not '$seconds'" >&2; exit 2 ;; esac
   build fuzz
   tests/fuzz/make_seeds.sh build/fuzz/seeds
   for target in scene patches dump render; do
@@ -84,11 +84,11 @@ fuzz() {
     if TMPDIR="$tmp" nice -n 10 "build/fuzz/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
          -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
          "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
-      grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 | sed 's/^/  /'
+      grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 | sed 's/^/  /' || true
     else
       status=1
       echo "fb76: fuzz target $target found a defect: see $log and build/fuzz/findings/$target" >&2
-      grep -E '^==[0-9]+==ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2
+      grep -E '^==[0-9]+== ?ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2 || true
     fi
     rm -rf "$tmp"
   done

@@ -13,10 +13,13 @@ namespace {
 
 struct Extent {
   Real lo = std::numeric_limits<Real>::max(), hi = std::numeric_limits<Real>::lowest();
+  const SceneObject* nearest = nullptr;  // the objects that hold the extremes, for messages
+  const SceneObject* farthest = nullptr;
 };
 
 // The eye depths of all control points; a patch file whose points have no finite eye depth (too
-// large for double arithmetic once seen from the camera) is named in the error.
+// large for double arithmetic once seen from the camera) is named in the error, as the scene
+// names it ([[object]] patches = ...).
 Extent eye_depths(const Scene& scene, const ScreenProjection& projection) {
   Extent e;
   for (const SceneObject& object : scene.objects)
@@ -25,8 +28,8 @@ Extent eye_depths(const Scene& scene, const ScreenProjection& projection) {
         const Real z = projection.eye_depth(p);
         if (!std::isfinite(z))
           throw InputError(object.name, 0, "a control point's eye depth is not finite: its coordinates are too large to render");
-        e.lo = std::min(e.lo, z);
-        e.hi = std::max(e.hi, z);
+        if (z < e.lo) e.lo = z, e.nearest = &object;
+        if (z > e.hi) e.hi = z, e.farthest = &object;
       }
   if (scene.objects.empty()) e.lo = 0, e.hi = 1;
   return e;
@@ -44,8 +47,8 @@ std::string number(Real x) {
 DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projection) {
   const Extent e = eye_depths(scene, projection);
   if (!std::isfinite(e.hi - e.lo))
-    throw InputError(scene.objects.front().name, 0, "the eye depths of the control points span " + number(e.lo) +
-                                                        " .. " + number(e.hi) + ": too wide to render");
+    throw InputError(e.farthest->name, 0, "its control points' eye depths reach " + number(e.hi) + ", those of " +
+                                              e.nearest->name + " " + number(e.lo) + ": too wide a span to render");
   // Evaluating the surface at an extreme control point (a corner) may round a hair beyond it:
   // pad the bounds by far less than a depth code so that such a point is not clipped.
   const Real pad = 1e-9 * (e.hi - e.lo + std::abs(e.hi) + std::abs(e.lo));
@@ -61,7 +64,20 @@ DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projec
                number(d.near) + " and what lies nearer is clipped; set near in [camera] to choose it";
     }
   }
-  if (!(d.far > d.near)) d.far = d.near + 1;  // a flat scene facing the eye: any range will do
+  if (!(d.far > d.near)) {
+    // A flat scene facing the eye (any range will do), or one near or far the scene gives that
+    // lies beyond all its points: the other plane moves, never the one the scene gave.
+    if (scene.far && !scene.near) {
+      d.near = d.far - 1;
+      r.note = "the scene's far " + number(d.far) + " lies nearer than all its control points, so near is set to " +
+               number(d.near) + "; set near in [camera] too";
+    } else {
+      d.far = d.near + 1;
+      if (scene.near)
+        r.note = "the scene's near " + number(d.near) + " lies beyond all its control points, so far is set to " +
+                 number(d.far) + "; set far in [camera] too";
+    }
+  }
   return r;
 }
 

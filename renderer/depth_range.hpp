@@ -1,5 +1,5 @@
 // The depth range of a picture: the eye depths [near, far] that the 16-bit depth word spans
-// (docs/coordinates.md). Set tightly from the scene unless the scene gives near or far, and said
+// (docs/memory-and-bands.md). Set tightly from the scene unless the scene gives near or far, and said
 // when it had to be chosen for the user.
 #pragma once
 

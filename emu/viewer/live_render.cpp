@@ -53,16 +53,15 @@ void LiveRender::stop() {
 
 bool LiveRender::reload() {
   ++reloads_;
+  watch_.take();  // before reading: a save while the scene is read is a change seen next time
   Scene fresh;
   try {
     fresh = read_reporting(path_);
   } catch (const std::exception& e) {
     error_ = e.what();
-    watch_.take();
     return false;  // the render (running or finished) and its memory stay as they are
   }
   error_.clear();
-  watch_.take();
   stop();
   adopt(std::move(fresh));
   // A new job on the same machine: the power-on memory, the run control from write 0.

@@ -1,10 +1,8 @@
 // libFuzzer target: a whole render of a fuzzed scene with its patches and picture (the parts
 // as in scene_fuzzer.cpp), at 64x64 in one band, into a plain memory behind the renderer's
-// port. The work is capped here, not in the renderer: only scenes whose patches all lie in
-// front of the eye, within a few picture widths of it and without extreme perspective, and no
-// more than kMaxPatches of them, are rendered, so that every render's work is bounded by the
-// picture's size. A render that still runs long is a finding for the subdivision's own bound.
-#include <algorithm>
+// port. The renderer's own bound on work (renderer/work_bound.hpp) keeps every render short
+// whatever its coordinates; the harness only renders no more than kMaxPatches patches, so that a
+// render stays within the per-input time-out. A render that still runs long is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -22,9 +20,6 @@ namespace {
 
 constexpr int kSize = 64;
 constexpr std::size_t kMaxPatches = 64;
-constexpr double kMaxReach = 4.0;       // picture widths beyond each edge
-constexpr double kMaxDepthRatio = 64;  // of the farthest control point's W to the nearest's
-
 // The band's two planes, as words of a plain array.
 class PlanePort : public fb76::FrameBufferPort {
  public:
@@ -39,24 +34,6 @@ class PlanePort : public fb76::FrameBufferPort {
   std::vector<std::uint16_t> depth_, intensity_;
 };
 
-bool bounded_work(const fb76::ScreenScene& screen) {
-  if (screen.patches.size() > kMaxPatches) return false;
-  for (const fb76::ScreenPatchEntry& entry : screen.patches) {
-    double w_min = 1e300, w_max = 0;
-    for (const fb76::Vec4& q : entry.screen.p) {
-      if (!(q.w > 0)) return false;
-      w_min = std::min(w_min, q.w);
-      w_max = std::max(w_max, q.w);
-      const double x = q.x / q.w, y = q.y / q.w;
-      if (!(x > -kMaxReach * kSize && x < (kMaxReach + 1) * kSize && y > -kMaxReach * kSize &&
-            y < (kMaxReach + 1) * kSize))
-        return false;
-    }
-    if (w_max > kMaxDepthRatio * w_min) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int fb76::fuzz::render_input(const std::uint8_t* data, std::size_t size) {
@@ -68,7 +45,7 @@ int fb76::fuzz::render_input(const std::uint8_t* data, std::size_t size) {
   try {
     const fb76::Scene scene = fb76::read_scene(scene_file);
     const fb76::ScreenScene screen(scene, kSize, kSize);
-    if (!bounded_work(screen)) return 0;
+    if (screen.patches.size() > kMaxPatches) return 0;
     const fb76::BandLayout layout(kSize, kSize, kSize);
     PlanePort port;
     fb76::RenderStats stats;

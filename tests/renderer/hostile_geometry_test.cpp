@@ -172,7 +172,10 @@ TEST(HostileGeometry, ControlPointsBeyondDoubleArithmeticAreAnError) {
     render(scene);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("too wide to render"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test: its control points' eye depths reach 1e+308, those of test -1e+308: "
+                                         "too wide a span to render"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -188,7 +188,7 @@ bool in_unit_square(Real s, Real t, Real margin) {
 // nearly affine, so this converges in two or three steps, and a first step that lands well
 // outside the leaf means the centre belongs to a neighbour. Near a fold of the image (a
 // silhouette, `folds`) convergence slows to linear, but kNewtonSteps halvings still reach
-// kConverged (below); a centre that Newton cannot bring within kConverged pixels is not covered
+// kConverged (below); a centre that Newton cannot bring within kCovered pixels is not covered
 // (a point a little short of it may lie just beyond the silhouette, where the surface does not
 // reach). What is left inside the leaf is counted as a failure.
 // Of each Newton iteration after the evaluation and W's sign: 1/W, the screen point, the residual
@@ -203,18 +203,22 @@ constexpr FloatOps kEdgeMarginOps{.add = 4, .div = 2};
 
 // Newton's goal on screen, in pixels: 10^-9 in double precision; in a shorter number (float, the
 // FP11's F_floating) what its arithmetic can reach, a few units in the last place of a coordinate
-// of the picture's size (2^13 epsilon: 10^-3 pixel with 24 bits).
-const Real kConverged = std::max(Real(1e-9), std::numeric_limits<Real>::epsilon() * Real(8192));
+// of the picture's size (2^10 epsilon: 1.2 x 10^-4 pixel, four units at 512, with 24 bits). What
+// Newton still accepts when its steps run out, kCovered, is the same in double precision; in a
+// shorter number, where rounding can stall it short of the goal, it is eight times looser
+// (10^-3 pixel), which keeps shared edges free of holes.
+const Real kConverged = std::max(Real(1e-9), std::numeric_limits<Real>::epsilon() * Real(1024));
+const Real kCovered = std::max(Real(1e-9), std::numeric_limits<Real>::epsilon() * Real(8192));
 
 // How far outside its parameter square a leaf still owns a solution: the parameter distance that
-// kConverged pixels make on screen along each axis (so that a centre on an edge shared with a
+// kCovered pixels make on screen along each axis (so that a centre on an edge shared with a
 // neighbour belongs to both, whatever the leaf's size), and never more than kMaxEdge (10^-6 of
 // the leaf in double precision; 1 % in a shorter number, whose solutions are that uncertain).
 Vec2 edge_margin(const Vec2& ds, const Vec2& dt) {
-  const Real kMaxEdge = std::min(Real(0.01), kConverged * Real(1000));
+  const Real kMaxEdge = std::min(Real(0.01), kCovered * Real(1000));
   const auto margin = [&kMaxEdge](const Vec2& d) {
     const Real speed = abs(d.x) + abs(d.y);  // pixels per unit of the parameter
-    return speed * kMaxEdge > kConverged ? kConverged / speed : kMaxEdge;
+    return speed * kMaxEdge > kCovered ? kCovered / speed : kMaxEdge;
   };
   return Vec2(margin(ds), margin(dt));
 }
@@ -249,7 +253,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     if (!folds && !in_unit_square(next.x, next.y, 0.5)) return Solve::outside;
   }
   counts.ops += ops::compares(1);
-  if (!(residual < kConverged)) {
+  if (!(residual < kCovered)) {
     counts.ops += kSquareTestOps;
     return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
   }

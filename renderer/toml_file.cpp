@@ -99,10 +99,11 @@ class NestingScan {
     while (i_ < s_.size()) {
       const char c = s_[i_];
       if (c == '\n') {
+        if (!multi) return;  // the parser reports the unterminated string; step() counts the line
         ++line_;
-        if (!multi) return;  // the parser reports the unterminated string
       }
       if (c == '\\' && quote == '"') {
+        if (i_ + 1 < s_.size() && s_[i_ + 1] == '\n') ++line_;  // a line-ending backslash
         i_ += 2;
         continue;
       }

@@ -40,6 +40,14 @@ TEST(TomlNesting, AHeaderOrADottedKeyOfAHundredThousandPartsIsRefusedWithItsLine
   EXPECT_EQ(nesting_error("x = 1\n" + repeated("a", 100000, ".") + " = 1\n"), "2" + kTooDeep);
 }
 
+// Lines inside strings count once each: after a line-ending backslash in a """ string, and
+// after a string left open at the end of its line.
+TEST(TomlNesting, LinesInsideStringsAreCountedOnce) {
+  const std::string deep = "[" + repeated("a", 100, ".") + "]\n";
+  EXPECT_EQ(nesting_error("s = \"\"\"one \\\n two\n three\"\"\"\n" + deep), "4" + kTooDeep);
+  EXPECT_EQ(nesting_error("s = \"open\n" + deep), "2" + kTooDeep);
+}
+
 TEST(TomlNesting, CountsTablesKeysInlineTablesAndArraysTogether) {
   // 32 levels of header and 32 of key: 64, the bound; one more level of array is beyond it.
   const std::string header = "[" + repeated("t", 32, ".") + "]\n";

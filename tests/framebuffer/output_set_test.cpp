@@ -10,25 +10,15 @@
 #include <vector>
 
 #include "framebuffer/interruption.hpp"
+#include "support/file_contents.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fb76 {
 namespace {
 
-std::string text_of(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-void put(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-// The names in the folder, hidden ones (temporaries, kept old files) included.
-std::vector<std::string> names_in(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test::names_in;
+using test::put;
+using test::text_of;
 
 std::string refusal(OutputSet& set, const std::filesystem::path& path) {
   try {

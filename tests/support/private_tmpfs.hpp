@@ -5,31 +5,18 @@
 // FB76_REQUIRE_NAMESPACE makes its absence a failure rather than a skip).
 #pragma once
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 
+#include "support/program.hpp"
+
 namespace fb76::test {
 
-struct ScriptRun {
-  int status;          // the script's exit status
-  std::string output;  // its standard output and error
-};
+using ScriptRun = ProgramRun;
 
-inline ScriptRun run_script(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+inline ScriptRun run_script(const std::string& command) { return run_shell(command); }
 
 // nullopt with the reason in `why` when this machine does not allow a private mount namespace.
 inline std::optional<ScriptRun> run_in_private_tmpfs(const std::filesystem::path& mount_point, const std::string& size,

@@ -15,16 +15,20 @@ struct ProgramRun {
   std::string output;  // standard output and error together
 };
 
-// `args` go to a shell after the program's path; `env` (e.g. "env -u DISPLAY") goes before it.
-inline ProgramRun run_fb76(const std::string& args, const std::string& env = "") {
-  const std::string command = env + (env.empty() ? "" : " ") + FB76_BINARY + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// A shell command's exit status and its standard output and error together.
+inline ProgramRun run_shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;
   std::array<char, 4096> buffer;
   while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// `args` go to a shell after the program's path; `env` (e.g. "env -u DISPLAY") goes before it.
+inline ProgramRun run_fb76(const std::string& args, const std::string& env = "") {
+  return run_shell(env + (env.empty() ? "" : " ") + FB76_BINARY + " " + args);
 }
 
 // As run_fb76, but standard output goes to the file `out`, and `output` holds standard error.

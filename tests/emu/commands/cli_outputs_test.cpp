@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/file_contents.hpp"
 #include "support/private_tmpfs.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
@@ -25,19 +26,9 @@ using test::ProgramRun;
 
 std::string teapot() { return test::fixture("scenes/teapot.toml").string(); }
 
-std::string text_of(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-void put(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-std::vector<std::string> names_in(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test::names_in;
+using test::put;
+using test::text_of;
 
 bool has(const std::string& output, const std::string& text) { return output.find(text) != std::string::npos; }
 

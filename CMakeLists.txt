@@ -10,7 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FB76_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(FB76_BUILD_TESTS "Build the test suite and benchmarks" ON)
 option(FB76_VIEWER "Build the live viewer window (GLFW, OpenGL, Dear ImGui)" ON)
-option(FB76_FUZZ "Build the libFuzzer targets of the readers (clang; the fuzz preset)" OFF)
+option(FB76_FUZZ "Build the libFuzzer targets of the readers (clang; on in the asan preset)" OFF)
 
 # Warnings live on one interface target that every fb76 target links.
 add_library(fb76_warnings INTERFACE)

@@ -5,13 +5,15 @@
 #   ./fb76.sh figures [DIR]    render the paper's figures 2-10 and the plain teapot into DIR
 #                              (default: out/figures) and say where they are
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
-#                              debug, asan (AddressSanitizer + UndefinedBehaviorSanitizer) or
-#                              tsan (ThreadSanitizer: the tests whose code runs on several
-#                              threads); the viewer's tests run under xvfb-run
-#   ./fb76.sh fuzz [SECONDS]   build the libFuzzer targets of the readers (the fuzz preset, clang)
-#                              and run each in turn for SECONDS (default 60), niced, from the seeds
-#                              of fixtures/ and the corpus of earlier runs (build/fuzz/corpus);
-#                              what a target finds is kept in build/fuzz/findings/TARGET
+#                              debug, asan (clang's AddressSanitizer + UndefinedBehaviorSanitizer)
+#                              or tsan (clang's ThreadSanitizer: the tests whose code runs on
+#                              several threads); the viewer's tests each get an Xvfb of their own
+#   ./fb76.sh fuzz [SECONDS [JOBS]]
+#                              build the libFuzzer targets of the readers (in the asan preset's
+#                              build, which compiles everything for them) and run each for SECONDS
+#                              (default 60), JOBS at a time (default 1), niced, from the seeds of
+#                              fixtures/ and the corpus of earlier runs (build/fuzz/corpus); what a
+#                              target finds is kept in build/fuzz/findings/TARGET
 #                              (docs/robustness.md)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -19,8 +21,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 packages=(cmake g++ make pkg-config libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
           libgtest-dev libbenchmark-dev libfftw3-dev fonts-dejavu-core
           libglfw3-dev libgl-dev libimgui-dev libgl1-mesa-dri xvfb xauth)
-# Only the fuzz verb needs these: Debian's clang 14 and its libFuzzer and sanitizer runtimes.
-fuzz_packages=(clang libclang-rt-14-dev)
+# Only the sanitizer presets and the fuzz verb need these: Debian's clang 14 with its libFuzzer
+# and sanitizer runtimes (clang compiles a sanitized build about three times as fast as g++).
+clang_packages=(clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=() p
@@ -68,36 +71,53 @@ run_tests() {
   fi
 }
 
+fuzz_targets=(scene patches dump render)
+
 fuzz() {
-  local seconds=${1:-60} status=0 target log tmp
+  local seconds=${1:-60} jobs=${2:-1} status=0 target pids=()
   case "$seconds" in ''|*[!0-9]*|0) echo "fb76: fuzz SECONDS: expected a whole number of seconds above 0, not '$seconds'" >&2; exit 2 ;; esac
-  build fuzz
+  case "$jobs" in ''|*[!0-9]*|0) echo "fb76: fuzz JOBS: expected a whole number of targets at a time above 0, not '$jobs'" >&2; exit 2 ;; esac
+  build asan "${fuzz_targets[@]/#/fb76_fuzz_}"
   tests/fuzz/make_seeds.sh build/fuzz/seeds
-  for target in scene patches dump render; do
-    mkdir -p "build/fuzz/corpus/$target" "build/fuzz/findings/$target"
-    log="build/fuzz/findings/$target/last-run.log"
-    echo "fb76: fuzzing $target for $seconds s (log: $log)"
-    # One target at a time, niced: the machine is shared. -timeout: seconds per input. The
-    # inputs' files go to a folder of this run's on a tmpfs where there is one (several times
-    # faster than a disk), removed afterwards (libFuzzer ends without running destructors).
-    tmp=$(mktemp -d "$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/fb76-fuzz.XXXXXX")
-    if TMPDIR="$tmp" nice -n 10 "build/fuzz/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
-         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
-         "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
-      grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -2 | sed 's/^/  /' || true
-    else
-      status=1
-      echo "fb76: fuzz target $target found a defect: see $log and build/fuzz/findings/$target" >&2
-      grep -E '^==[0-9]+== ?ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2 || true
+  for target in "${fuzz_targets[@]}"; do
+    fuzz_target "$target" "$seconds" &
+    pids+=($!)
+    if [ ${#pids[@]} -ge "$jobs" ]; then
+      wait "${pids[0]}" || status=1
+      pids=("${pids[@]:1}")
     fi
-    rm -rf "$tmp"
   done
+  for target in "${pids[@]}"; do wait "$target" || status=1; done
+  return $status
+}
+
+# One target for SECONDS; fails if it found a defect.
+fuzz_target() {
+  local target=$1 seconds=$2 log tmp status=0
+  mkdir -p "build/fuzz/corpus/$target" "build/fuzz/findings/$target"
+  log="build/fuzz/findings/$target/last-run.log"
+  echo "fb76: fuzzing $target for $seconds s (log: $log)"
+  # Niced: the machine is shared. -timeout: seconds per input. The inputs' files go to a folder
+  # of this run's on a tmpfs where there is one (several times faster than a disk), removed
+  # afterwards (libFuzzer ends without running destructors).
+  tmp=$(mktemp -d "$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/fb76-fuzz.XXXXXX")
+  if TMPDIR="$tmp" nice -n 10 "build/asan/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
+       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
+       "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
+    grep -E '^stat::number_of_executed_units' "$log" | sed "s/^/  $target: /" || true
+  else
+    status=1
+    echo "fb76: fuzz target $target found a defect: see $log and build/fuzz/findings/$target" >&2
+    grep -E '^==[0-9]+== ?ERROR|SUMMARY|Test unit written' "$log" | sed 's/^/  /' >&2 || true
+  fi
+  rm -rf "$tmp"
   return $status
 }
 
 case "${1:-}" in
   figures) install_missing; shift; figures "$@" ;;
-  test) install_missing; shift; run_tests "$@" ;;
-  fuzz) install_missing "${fuzz_packages[@]}"; shift; fuzz "$@" ;;
-  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan] | ./fb76.sh fuzz [SECONDS]" >&2; exit 2 ;;
+  test) if [ "${2:-}" = asan ] || [ "${2:-}" = tsan ]; then install_missing "${clang_packages[@]}"; else install_missing; fi
+        shift; run_tests "$@" ;;
+  fuzz) install_missing "${clang_packages[@]}"; shift; fuzz "$@" ;;
+  *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan] | ./fb76.sh fuzz [SECONDS [JOBS]]" >&2; exit 2 ;;
 esac

@@ -100,7 +100,11 @@ Texture sketch_pattern(int size, std::uint32_t seed) {
       const Vec2 a = stroke.points[k], b = stroke.points[k + 1];
       const int n = std::max(2, static_cast<int>(glm::length(b - a) * 100));
       for (int m = 0; m < n; ++m) {
-        drift = drift * Real(0.8) + Vec2(jitter(rng), jitter(rng));
+        // One draw after the other: the order of a call's arguments is the compiler's choice
+        // (g++ takes the last first, and the committed sketch is g++'s).
+        const Real dy = jitter(rng);
+        const Real dx = jitter(rng);
+        drift = drift * Real(0.8) + Vec2(dx, dy);
         pts.push_back(a + (b - a) * (static_cast<Real>(m) / n) + drift);
       }
     }

@@ -85,8 +85,9 @@ add_executable(fb76_bench benchmarks/render_benchmark.cpp)
 target_link_libraries(fb76_bench PRIVATE fb76_emu fb76_warnings benchmark::benchmark)
 target_compile_definitions(fb76_bench PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The viewer's tests in a real window: each runs under its own xvfb-run (Xvfb + Mesa llvmpipe),
-# one at a time. In CI they must run: a missing xvfb-run fails the configuration there.
+# The viewer's tests in a real window: each runs on an X server of its own (Xvfb + Mesa
+# llvmpipe, tests/support/with_xvfb.sh), side by side with the other tests. In CI they must run:
+# a missing Xvfb fails the configuration there.
 if(FB76_VIEWER)
   add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp support/reference_tracer.cpp)
   target_include_directories(fb76_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -95,12 +96,12 @@ if(FB76_VIEWER)
     FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FB76_BINARY="$<TARGET_FILE:fb76>")
   add_dependencies(fb76_viewer_tests fb76)
-  find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
+  find_program(XVFB Xvfb)
+  if(XVFB)
     set_property(TARGET fb76_viewer_tests PROPERTY CROSSCOMPILING_EMULATOR
-                 ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/with_xvfb.sh)
   elseif("$ENV{CI}" STREQUAL "true")
-    message(FATAL_ERROR "xvfb-run is missing: in CI the viewer tests must run (install xvfb and xauth)")
+    message(FATAL_ERROR "Xvfb is missing: in CI the viewer tests must run (install xvfb)")
   endif()
   # Leak checking is off in these tests' processes: on a fresh Debian 12 the window's process
   # ends with blocks that the X11/GL stack leaves at exit, allocated in code that has been
@@ -109,6 +110,6 @@ if(FB76_VIEWER)
   # whole stack, deadlocks with Mesa's threads). The rest of the suite keeps leak checking;
   # AddressSanitizer's other checks stay on here.
   gtest_discover_tests(fb76_viewer_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120 LABELS threads
+                       PROPERTIES TIMEOUT 120 LABELS threads
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

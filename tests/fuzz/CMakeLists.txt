@@ -1,5 +1,5 @@
-# libFuzzer targets of fb76's readers (docs/robustness.md): configured by the fuzz preset
-# (clang, -fsanitize=fuzzer-no-link,address,undefined on every library), built and run by
+# libFuzzer targets of fb76's readers (docs/robustness.md): built in the asan preset
+# (clang, -fsanitize=fuzzer-no-link,address,undefined on every library) and run by
 # `./fb76.sh fuzz SECONDS`. Each target links only the libraries its readers live in.
 add_library(fb76_fuzz_files STATIC fuzz_files.cpp)
 target_include_directories(fb76_fuzz_files PUBLIC ${PROJECT_SOURCE_DIR})

@@ -51,7 +51,8 @@ struct Fp11Checks : ::testing::Test {
     std::uniform_int_distribution<std::uint32_t> fraction(0, fp11::kFractionMask);
     std::uniform_int_distribution<int> exponent(lo, hi);
     const std::uint32_t sign = rng() & 1 ? fp11::kSignBit : 0u;
-    return F::from_bits(sign | static_cast<std::uint32_t>(exponent(rng)) << 23 | fraction(rng));
+    const auto e = static_cast<std::uint32_t>(exponent(rng));  // in this order on every compiler
+    return F::from_bits(sign | e << 23 | fraction(rng));
   }
 
   // The result and the error counts it left, against the expectation; the counts are reset.

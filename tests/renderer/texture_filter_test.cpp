@@ -33,7 +33,8 @@ std::vector<Footprint> footprints(std::uint32_t seed, int n, Real centre_margin 
     const Real stretch = std::pow(10.0, 2 * unit(rng)), a = angle(rng), shear = unit(rng) - 0.5;
     const Vec2 e1 = scale * stretch * Vec2(std::cos(a), std::sin(a)), e2 = scale * Vec2(-std::sin(a) + shear, std::cos(a));
     Footprint f;
-    f.uv = Vec2(centre_margin + (1 - 2 * centre_margin) * unit(rng), centre_margin + (1 - 2 * centre_margin) * unit(rng));
+    const Real u = unit(rng), v = unit(rng);  // in this order on every compiler
+    f.uv = Vec2(centre_margin + (1 - 2 * centre_margin) * u, centre_margin + (1 - 2 * centre_margin) * v);
     f.du_dxy = Vec2(e1.x, e2.x);
     f.dv_dxy = Vec2(e1.y, e2.y);
     out.push_back(f);

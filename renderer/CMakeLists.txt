@@ -9,6 +9,7 @@ add_library(fb76_renderer
   camera.cpp
   depth_range.cpp
   environment.cpp
+  fixed_point.cpp
   fp11_float.cpp
   newell_format.cpp
   oiio_texture_filter.cpp
@@ -31,7 +32,7 @@ target_link_libraries(fb76_renderer
 # The arithmetic core once more per arithmetic mode (renderer/real.hpp, docs/accuracy.md): only
 # the subdivision and its entry point, each in the mode's own namespace, so that the modes add
 # two small files' compilation each to the build.
-foreach(mode IN ITEMS 1 2 3)  # float, fp11, fp11-chop: renderer/arith/mode_real.hpp
+foreach(mode IN ITEMS 1 2 3 4 5)  # float, fp11, fp11-chop, fixed, fixed-trunc: renderer/arith/mode_real.hpp
   add_library(fb76_arith_${mode} OBJECT subdivision.cpp arith/mode_entry.cpp)
   target_compile_definitions(fb76_arith_${mode} PRIVATE FB76_ARITH=${mode})
   target_include_directories(fb76_arith_${mode} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -43,6 +44,11 @@ foreach(mode IN ITEMS 1 2 3)  # float, fp11, fp11-chop: renderer/arith/mode_real
                            $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${FB76_WERROR}>:-Werror>)
   else()
     target_link_libraries(fb76_arith_${mode} PRIVATE fb76_warnings)
+  endif()
+  if(mode GREATER_EQUAL 4)
+    # The fixed-point net's points are read into Real where the core's loops bind them by
+    # reference: that conversion (the FP11's load of a 32-bit integer) is the mode.
+    target_compile_options(fb76_arith_${mode} PRIVATE -Wno-range-loop-construct)
   endif()
   target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_arith_${mode}>)
 endforeach()

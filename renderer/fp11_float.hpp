@@ -26,7 +26,9 @@ struct Fp11Errors {
   std::uint64_t underflows = 0;      // magnitude under 2^-128: stored as 0 (not an error on the FP11)
   std::uint64_t divisions_by_zero = 0;
   std::uint64_t bad_operands = 0;    // a host infinity or NaN converted, a negative square root
-  std::uint64_t errors() const { return overflows + divisions_by_zero + bad_operands; }
+  // Of the fixed-point net (renderer/fixed_point.hpp): a result out of its range, saturated.
+  std::uint64_t fixed_overflows = 0;
+  std::uint64_t errors() const { return overflows + divisions_by_zero + bad_operands + fixed_overflows; }
 };
 Fp11Errors& fp11_errors();  // this thread's
 

@@ -29,6 +29,7 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
     line("FP11 overflows", s.arithmetic.overflows);
     line("FP11 divisions by zero", s.arithmetic.divisions_by_zero);
     line("FP11 bad operands", s.arithmetic.bad_operands);
+    line("fixed-point overflows", s.arithmetic.fixed_overflows);
   }
   line("fragments", s.fragments);
   line("depth-test failures", s.depth_test_failures);

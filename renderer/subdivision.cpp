@@ -31,14 +31,20 @@ struct Piece {
 
 enum class Axis { u, v };
 
-Vec4& at(ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
-const Vec4& at(const ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
+// A control point of the net, and its value in Real: the same in every mode but the fixed ones,
+// whose net is in fixed point (renderer/arith/mode_real.hpp) and read into Real here.
+using NetVec = decltype(ScreenPatch::p)::value_type;
+NetVec& at(ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
+Vec4 at(const ScreenPatch& n, int i, int j) { return n.p[4 * i + j]; }
+
+// De Casteljau's midpoint; a fixed-point net has its own, by shifts (renderer/arith/fixed_glm.hpp).
+[[maybe_unused]] Vec4 net_midpoint(const Vec4& a, const Vec4& b) { return (a + b) * Real(0.5); }
 
 // de Casteljau at t = 1/2 of the cubic a0..a3 into a0..a3 (first half) and b0..b3 (second).
-void split_cubic(Vec4& a0, Vec4& a1, Vec4& a2, Vec4& a3, Vec4& b0, Vec4& b1, Vec4& b2, Vec4& b3) {
-  const Vec4 m01 = (a0 + a1) * Real(0.5), m12 = (a1 + a2) * Real(0.5), m23 = (a2 + a3) * Real(0.5);
-  const Vec4 m012 = (m01 + m12) * Real(0.5), m123 = (m12 + m23) * Real(0.5);
-  const Vec4 mid = (m012 + m123) * Real(0.5);
+void split_cubic(NetVec& a0, NetVec& a1, NetVec& a2, NetVec& a3, NetVec& b0, NetVec& b1, NetVec& b2, NetVec& b3) {
+  const NetVec m01 = net_midpoint(a0, a1), m12 = net_midpoint(a1, a2), m23 = net_midpoint(a2, a3);
+  const NetVec m012 = net_midpoint(m01, m12), m123 = net_midpoint(m12, m23);
+  const NetVec mid = net_midpoint(m012, m123);
   b3 = a3;
   b2 = m23;
   b1 = m123;

@@ -12,6 +12,9 @@ void subdivide_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow&
     case Arithmetic::fp11: return arith_fp11::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
     case Arithmetic::fp11_chop:
       return arith_fp11_chop::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
+    case Arithmetic::fixed: return arith_fixed::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
+    case Arithmetic::fixed_trunc:
+      return arith_fixed_trunc::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
   }
 }
 
@@ -26,6 +29,10 @@ void subdivide_into_leaves_in(Arithmetic arith, const ScreenPatch& patch, const 
       return arith_fp11::subdivide_into_leaves_from_double(patch, window, clip, max_visits, counts, errors, emit);
     case Arithmetic::fp11_chop:
       return arith_fp11_chop::subdivide_into_leaves_from_double(patch, window, clip, max_visits, counts, errors, emit);
+    case Arithmetic::fixed:
+      return arith_fixed::subdivide_into_leaves_from_double(patch, window, clip, max_visits, counts, errors, emit);
+    case Arithmetic::fixed_trunc:
+      return arith_fixed_trunc::subdivide_into_leaves_from_double(patch, window, clip, max_visits, counts, errors, emit);
   }
 }
 

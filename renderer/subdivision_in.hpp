@@ -9,8 +9,8 @@
 
 namespace fb76 {
 
-// `errors` gains what the mode's numbers reported (overflows, underflows, ...); double and
-// float report nothing.
+// `errors` gains what the mode's numbers reported (overflows, underflows, the fixed-point net's
+// overflows, ...); double and float report nothing.
 // At most `max_visits` pieces are looked at, as in subdivide().
 void subdivide_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                   std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit);

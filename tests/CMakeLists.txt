@@ -38,6 +38,7 @@ add_executable(fb76_tests
   renderer/arithmetic_modes_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/fixed_point_test.cpp
   renderer/fp11_float_test.cpp
   renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp

@@ -17,7 +17,7 @@ namespace {
 
 struct AccuracyOptions {
   std::vector<std::string> scenes{"fixtures/scenes/teapot.toml", "shared-edge", "floor"};
-  std::vector<std::string> arith{"double", "float", "fp11", "fp11-chop"};
+  std::vector<std::string> arith = arithmetic_names();
   std::string out;
   double scale = 4;  // codes at either end of the error pictures' colour bar
   std::string font = kDefaultFont;
@@ -39,12 +39,12 @@ void print_header() {
   std::cout << "| scene | arith | coverage disagreements (unexplained) | holes | another surface shows "
                "| depth error, codes: max / mean | normal error, °: max / mean | intensity error, codes: max / mean "
                "| pixels changed from double | Newton failures | Newton iterations | cap hits | FP11 overflows / underflows "
-               "| host time, s | emulated 1976 time |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "| fixed-point overflows | host time, s | emulated 1976 time |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void print_row(const std::string& scene, const ModeAccuracy& m) {
-  std::printf("| %s | %s | %d (%d) | %d | %d | %s | %s | %s | %d | %llu | %llu | %llu | %llu / %llu | %.2f | %s |\n",
+  std::printf("| %s | %s | %d (%d) | %d | %d | %s | %s | %s | %d | %llu | %llu | %llu | %llu / %llu | %llu | %.2f | %s |\n",
               scene.c_str(),
               arithmetic_name(m.arith).c_str(), m.coverage_disagreements, m.unexplained, m.holes, m.wrong_surface,
               cell(m.depth_codes, "%.3f / %.3f").c_str(), cell(m.normal_degrees, "%.2g / %.2g").c_str(),
@@ -52,7 +52,8 @@ void print_row(const std::string& scene, const ModeAccuracy& m) {
               static_cast<unsigned long long>(m.newton_failures), static_cast<unsigned long long>(m.newton_iterations),
               static_cast<unsigned long long>(m.capped),
               static_cast<unsigned long long>(m.arithmetic.overflows),
-              static_cast<unsigned long long>(m.arithmetic.underflows), m.host_seconds,
+              static_cast<unsigned long long>(m.arithmetic.underflows),
+              static_cast<unsigned long long>(m.arithmetic.fixed_overflows), m.host_seconds,
               format_duration(m.emulated_seconds).c_str());
   std::fflush(stdout);
 }
@@ -98,7 +99,7 @@ void add_accuracy_command(CLI::App& app) {
       "accuracy", "Measure each arithmetic mode against the independent double-precision reference");
   cmd->add_option("scenes", o->scenes, "Scene files, or shared-edge, floor")->capture_default_str();
   cmd->add_option("--arith", o->arith, std::string("Arithmetic modes to measure: ") + kArithmeticNames)
-      ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}))
+      ->check(CLI::IsMember(arithmetic_names()))
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the error pictures (none without it)");

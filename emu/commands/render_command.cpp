@@ -51,11 +51,17 @@ void run_render(const RenderOptions& o) {
     };
   const JobResult job = run_job(scene, layout, memory, hooks);
   for (const std::string& w : job.warnings) std::cerr << "fb76: warning: " << w << '\n';
-  // An FP11 overflow is stored as zero: the picture is wrong there, so it is always said.
-  if (const Fp11Errors& e = job.stats.arithmetic; e.errors() > 0)
+  // An FP11 overflow is stored as zero, a fixed-point one saturated: the picture is wrong there,
+  // so it is always said.
+  if (const Fp11Errors& e = job.stats.arithmetic; e.errors() > 0) {
     std::cerr << "fb76: warning: " << arithmetic_name(scene.arith) << " arithmetic: " << e.overflows
               << " overflows, " << e.divisions_by_zero << " divisions by zero, " << e.bad_operands
-              << " bad operands (each stored as 0; docs/accuracy.md)\n";
+              << " bad operands (each stored as 0; docs/accuracy.md)";
+    if (e.fixed_overflows > 0)
+      std::cerr << ", " << e.fixed_overflows << " fixed-point overflows (each saturated; a coordinate of the net beyond "
+                << "+-32768: docs/fp11-arithmetic.md)";
+    std::cerr << '\n';
+  }
   outputs.set_picture(job.film, job.depth);
   if (outputs.has_dump()) {
     if (!o.dump_band) outputs.set_dump(memory);
@@ -111,7 +117,7 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"}));
   cmd->add_option("--arith", options->arith,
                   std::string("Arithmetic of the subdivision (default: the scene's, else double): ") + kArithmeticNames)
-      ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}));
+      ->check(CLI::IsMember(arithmetic_names()));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
   cmd->callback([options] { run_render(*options); });
 }

@@ -11,9 +11,9 @@
 
 namespace fb76::arith {
 
-template <class R>
+template <class N>  // the net's number (mode_real.hpp)
 struct ScreenPatchOf {
-  std::array<glm::vec<4, R>, 16> p;
+  std::array<glm::vec<4, N>, 16> p;
 };
 
 template <class R>

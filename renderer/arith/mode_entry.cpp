@@ -12,9 +12,10 @@ void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, 
 
 namespace {
 
+// Each coordinate rounded to the net's number (an overflow counted there).
 ScreenPatch to_mode(const ::fb76::ScreenPatch& p) {
   ScreenPatch r;
-  for (std::size_t k = 0; k < p.p.size(); ++k) r.p[k] = Vec4(p.p[k]);
+  for (std::size_t k = 0; k < p.p.size(); ++k) r.p[k] = glm::vec<4, NetNumber>(p.p[k]);
   return r;
 }
 
@@ -42,6 +43,7 @@ void counting_errors(Fp11Errors& errors, const Run& run) {
   errors.underflows += after.underflows - before.underflows;
   errors.divisions_by_zero += after.divisions_by_zero - before.divisions_by_zero;
   errors.bad_operands += after.bad_operands - before.bad_operands;
+  errors.fixed_overflows += after.fixed_overflows - before.fixed_overflows;
 }
 
 }  // namespace

@@ -3,11 +3,17 @@
 // double-precision reference on a small scene (the figures for the teapot: `fb76 accuracy`).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <vector>
 
 #include "emu/band_scheduler.hpp"
 #include "emu/commands/arithmetic_accuracy.hpp"
+#include "renderer/band_renderer.hpp"
+#include "renderer/frame_buffer_port.hpp"
+#include "renderer/screen_scene.hpp"
 #include "renderer/input_error.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/subdivision_in.hpp"
@@ -28,9 +34,10 @@ std::uint64_t fnv1a(const Film& film) {
 }
 
 TEST(ArithmeticModes, NamesRoundTrip) {
-  for (Arithmetic a : {Arithmetic::double_precision, Arithmetic::host_float, Arithmetic::fp11, Arithmetic::fp11_chop})
+  for (Arithmetic a : {Arithmetic::double_precision, Arithmetic::host_float, Arithmetic::fp11, Arithmetic::fp11_chop,
+                       Arithmetic::fixed, Arithmetic::fixed_trunc})
     EXPECT_EQ(arithmetic_named(arithmetic_name(a)), a);
-  EXPECT_FALSE(arithmetic_named("fixed").has_value());
+  EXPECT_FALSE(arithmetic_named("fixed-round").has_value());
 }
 
 TEST(ArithmeticModes, TheSceneChoosesAndDoubleIsTheDefault) {
@@ -75,6 +82,92 @@ TEST(ArithmeticModes, AnOverflowIsCountedNeverAnInfinity) {
   }
 }
 
+// A net that does not fit Q16.16 (a coordinate of 40,000 pixels) is counted, saturated, and the
+// patch's pieces that do fit are still drawn; one that fits reports nothing.
+TEST(ArithmeticModes, AFixedPointOverflowIsCountedNeverAWrap) {
+  const PixelWindow window{0, 64, 0, 64};
+  for (Arithmetic a : {Arithmetic::fixed, Arithmetic::fixed_trunc})
+    for (double x_far : {40000.0, 60.0}) {
+      ScreenPatch plane;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) plane.p[4 * i + j] = Vec4(x_far * i / 3, 60.0 * j / 3, 1, 1);
+      SubdivisionCounts counts;
+      Fp11Errors errors;
+      int written = 0;
+      subdivide_in(a, plane, window, DepthClip{0, 2, false}, default_visits(window), counts, errors,
+                   [&written](const Fragment&) { ++written; });
+      EXPECT_EQ(errors.fixed_overflows > 0, x_far > 32768) << arithmetic_name(a) << " " << x_far;
+      EXPECT_EQ(errors.overflows, 0u) << arithmetic_name(a);
+      EXPECT_GT(written, 0) << arithmetic_name(a) << " " << x_far;
+    }
+}
+
+// The depth and intensity planes of one band in host memory, any size: the renderer's port
+// without the machine (whose address maps know only its own layouts).
+class PlanePort : public FrameBufferPort {
+ public:
+  explicit PlanePort(int size)
+      : size_(static_cast<std::size_t>(size)), depth_(size_ * size_, DepthWord::max_code), intensity_(size_ * size_, 0) {}
+  std::uint16_t read_depth(int x, int line) override { return depth_[at(x, line)]; }
+  std::uint16_t read_intensity(int x, int line) override { return intensity_[at(x, line)]; }
+  void write_depth(int x, int line, std::uint16_t w) override { depth_[at(x, line)] = w; }
+  void write_intensity(int x, int line, std::uint16_t w) override { intensity_[at(x, line)] = w; }
+  bool written(int x, int y) const { return depth_[at(x, y)] != DepthWord::max_code; }
+  int depth_at(int x, int y) const { return depth_[at(x, y)]; }
+
+ private:
+  std::size_t at(int x, int line) const { return static_cast<std::size_t>(line) * size_ + static_cast<std::size_t>(x); }
+  std::size_t size_;
+  std::vector<std::uint16_t> depth_, intensity_;
+};
+
+// The teapot at 192 x 192 in the fixed-point modes against double precision (the full-size
+// figures against the reference: `fb76 accuracy`, docs/accuracy.md): no hole, the coverage as
+// double's but at a few silhouette pixels, the depth within a few codes but at the silhouettes
+// (where the net's bias moves the surface seen the most), and no overflow.
+TEST(ArithmeticModes, FixedPointDrawsTheTeapotWithoutHoles) {
+  constexpr int kSize = 192;
+  Scene scene = read_scene(test::fixture("scenes/teapot.toml"));
+  const auto render = [&](Arithmetic a, RenderStats& stats) {
+    scene.arith = a;
+    const ScreenScene screen(scene, kSize, kSize);
+    PlanePort port(kSize);
+    render_band(screen, BandLayout(kSize, kSize, kSize), 0, port, stats, {});
+    return port;
+  };
+  RenderStats double_stats;
+  const PlanePort d = render(Arithmetic::double_precision, double_stats);
+  for (Arithmetic a : {Arithmetic::fixed, Arithmetic::fixed_trunc}) {
+    RenderStats stats;
+    const PlanePort f = render(a, stats);
+    int covered = 0, disagreements = 0, holes = 0, both = 0, over_4 = 0;
+    double sum = 0;
+    for (int y = 1; y + 1 < kSize; ++y)
+      for (int x = 1; x + 1 < kSize; ++x) {
+        covered += d.written(x, y);
+        disagreements += d.written(x, y) != f.written(x, y);
+        if (d.written(x, y) && !f.written(x, y)) {
+          int around = 0;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) around += f.written(x + dx, y + dy);
+          holes += around == 8;  // the centre itself is not written
+        }
+        if (!d.written(x, y) || !f.written(x, y)) continue;
+        const int error = std::abs(f.depth_at(x, y) - d.depth_at(x, y));
+        ++both, sum += error, over_4 += error > 4;
+      }
+    ASSERT_GT(covered, 3000);
+    EXPECT_EQ(holes, 0) << arithmetic_name(a);
+    EXPECT_LE(disagreements, 8) << arithmetic_name(a);
+    EXPECT_LE(sum / both, 2.0) << arithmetic_name(a);
+    EXPECT_LE(over_4, both / 100) << arithmetic_name(a);
+    EXPECT_EQ(stats.arithmetic.errors(), 0u) << arithmetic_name(a);
+    std::printf("[ figures  ] teapot 192x192, %s against double: %d of %d pixels disagree, %d holes, depth %.2f codes "
+                "off on average, %d pixels over 4 codes\n",
+                arithmetic_name(a).c_str(), disagreements, covered, holes, sum / both, over_4);
+  }
+}
+
 // A small rectangle cut along a cubic into a wide and a thin patch (about 64 pixels square):
 // every mode must still cover it without a hole along the shared edge, with depth and normals
 // as close to the reference as their precision allows.
@@ -99,7 +192,7 @@ TEST_P(ModesOnTheSharedEdge, NoHoleAndEveryDisagreementWhereTheReferenceIsUnsure
   EXPECT_EQ(m.unexplained, 0);
   EXPECT_EQ(m.arithmetic.errors(), 0u);
   // The surface is flat and faces the eye: its depth is one code everywhere, and the normal
-  // is exact in every arithmetic (the shading is computed in double from (u, v)).
+  // is exact in every arithmetic (a flat patch's derivatives cross exactly to the axis).
   EXPECT_LE(m.depth_codes.max, 0.5);
   EXPECT_LE(m.normal_degrees.max, 1e-6);
   std::printf("[ figures  ] shared edge, %s: %d disagreements, %d holes, %llu Newton failures\n",
@@ -109,7 +202,7 @@ TEST_P(ModesOnTheSharedEdge, NoHoleAndEveryDisagreementWhereTheReferenceIsUnsure
 
 INSTANTIATE_TEST_SUITE_P(EveryMode, ModesOnTheSharedEdge,
                          ::testing::Values(Arithmetic::double_precision, Arithmetic::host_float, Arithmetic::fp11,
-                                           Arithmetic::fp11_chop),
+                                           Arithmetic::fp11_chop, Arithmetic::fixed, Arithmetic::fixed_trunc),
                          [](const auto& p) {
                            std::string n = arithmetic_name(p.param);
                            for (char& c : n)

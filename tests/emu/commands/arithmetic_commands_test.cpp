@@ -33,7 +33,19 @@ TEST(ArithmeticCommands, RenderArithChoosesTheSubdivisionsArithmetic) {
   const std::string plain = render("plain", ""), single = render("float", " --arith float");
   EXPECT_NE(plain, single);
   EXPECT_EQ(single.size(), plain.size());
-  EXPECT_EQ(test::run_fb76("render " + scene + " -o " + (dir / "x.png").string() + " --arith fixed").status, 2);
+  EXPECT_EQ(test::run_fb76("render " + scene + " -o " + (dir / "x.png").string() + " --arith fixed-round").status, 2);
+}
+
+// A teapot 3,000 units away: X = x W is some 256 x 3,000, beyond Q16.16's 32,768. The render
+// goes on, and says so.
+TEST(ArithmeticCommands, RenderWarnsOfAFixedPointOverflow) {
+  test::TempDir dir;
+  std::filesystem::copy_file(test::fixture("newell-teapot.txt"), dir / "teapot.txt");
+  std::ofstream(dir / "far.toml") << "[camera]\neye = [0, -3000, 2]\nlook_at = [0, 0, 1]\n[[object]]\npatches = \"teapot.txt\"\n";
+  const ProgramRun r = test::run_fb76("render " + (dir / "far.toml").string() + " -o " + (dir / "far.png").string() +
+                                      " --arith fixed");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("fixed-point overflows (each saturated"), std::string::npos) << r.output;
 }
 
 TEST(ArithmeticCommands, AccuracyPrintsARowPerSceneAndMode) {

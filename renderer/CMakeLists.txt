@@ -16,6 +16,7 @@ add_library(fb76_renderer
   render_stats.cpp
   scene_reader.cpp
   screen_scene.cpp
+  shading_in.cpp
   subdivision.cpp
   subdivision_in.cpp
   surface_texture.cpp

@@ -6,6 +6,7 @@
 
 #include "renderer/environment.hpp"
 #include "renderer/shading.hpp"
+#include "renderer/shading_in.hpp"
 #include "renderer/subdivision_in.hpp"
 #include "renderer/texture_footprint.hpp"
 #include "renderer/work_bound.hpp"
@@ -51,7 +52,8 @@ class FragmentStore {
     }
     const SurfaceSample sample = surface_sample(patch, f);
     const Vec3& n = sample.n;
-    const IntensityWord intensity = IntensityWord::from_real(fb76::intensity(scene_.scene.light, *patch.object, sample));
+    const IntensityWord intensity =
+        IntensityWord::from_real(intensity_in(scene_.scene.arith, scene_.scene.light, *patch.object, sample));
     ++stats_.fragments_shaded;
     stats_.shading += intensity_ops(*patch.object) + kIntensityWordOps;
     port_.write_depth(f.x, line, depth.bits());
@@ -67,7 +69,7 @@ class FragmentStore {
     ++stats_.patch_evaluations;
     SurfaceSample s;
     s.v = scene_.projection.to_viewer(at.position);
-    s.n = towards(at.normal, s.v);
+    s.n = towards(normal_in(scene_.scene.arith, *patch.world, f.u, f.v, at.normal), s.v);
     stats_.shading += to_viewer_ops(scene_.projection) + kTowardsOps;
     if (const SurfaceTexture* texture = patch.object->texture.get())
       s.pattern = texture->sample(
@@ -169,7 +171,7 @@ class CatmullStore {
     ++stats_.patch_evaluations;
     SurfaceSample s;
     s.v = scene_.projection.to_viewer(at.position);
-    s.n = towards(at.normal, s.v);
+    s.n = towards(normal_in(scene_.scene.arith, *patch.world, leaf.u, leaf.v, at.normal), s.v);
     stats_.shading += to_viewer_ops(scene_.projection) + kTowardsOps + intensity_ops(*patch.object);
     s.pattern = point_sample(patch.object->texture->texture(), Vec2(leaf.u, leaf.v), stats_.texture);
     if (patch.object->reflectivity > 0 && scene_.scene.environment) {
@@ -180,7 +182,7 @@ class CatmullStore {
       const Vec3 seen = env.seen_direction(at.position, mirror_direction(towards(at.normal, view), view), tally);
       s.reflected = point_sample(*env.map, Environment::latlong(seen), stats_.environment);
     }
-    return intensity(scene_.scene.light, *patch.object, s);
+    return intensity_in(scene_.scene.arith, scene_.scene.light, *patch.object, s);
   }
 
   // The texel under a point: two scalings.

@@ -22,16 +22,30 @@ struct SurfaceSample {
   Real reflected = 0;    // E, the filtered environment (0 without one)
 };
 
-inline Real lambert(const Light& light, Real shade, const Vec3& n) {
-  return shade * std::max(Real(0), glm::dot(light.direction, n));
+// The model is written once for any number type R (double here; host float or F_floating in the
+// other arithmetic modes: renderer/shading_in.hpp), each step as the double-precision renderer
+// has always computed it. Unqualified dot and length find a mode's own (renderer/arith/fp11_glm.hpp).
+template <class R>
+R lambert(const glm::vec<3, R>& light, R shade, const glm::vec<3, R>& n) {
+  using glm::dot;
+  return shade * std::max(R(0), dot(light, n));
 }
 
-inline Real highlight(const Light& light, Real glossiness, Real exponent, const Vec3& n, const Vec3& v) {
-  if (glossiness <= 0) return 0;
-  const Vec3 halfway = light.direction + v;
-  const Real length = glm::length(halfway);
-  if (!(length > 0)) return 0;  // light exactly behind the surface from the eye: no halfway
-  return glossiness * std::pow(std::max(Real(0), glm::dot(halfway / length, n)), exponent);
+// X**N: a library subroutine on the 1976 machine (the FP11 has no power), in R's precision.
+template <class R>
+R power(R x, R n) {
+  return R(std::pow(static_cast<double>(x), static_cast<double>(n)));
+}
+
+template <class R>
+R highlight(const glm::vec<3, R>& light, R glossiness, R exponent, const glm::vec<3, R>& n, const glm::vec<3, R>& v) {
+  using glm::dot;
+  using glm::length;
+  if (glossiness <= R(0)) return R(0);
+  const glm::vec<3, R> halfway = light + v;
+  const R l = length(halfway);
+  if (!(l > R(0))) return R(0);  // light exactly behind the surface from the eye: no halfway
+  return glossiness * power(std::max(R(0), dot(halfway / l, n)), exponent);
 }
 
 // What intensity() computes: the diffuse term (the pattern's scale, a dot product, its clamp,
@@ -46,9 +60,17 @@ inline FloatOps intensity_ops(const SceneObject& o) {
   return kLambertOps + ops::compares(1) + (o.glossiness > 0 ? kHighlightOps : FloatOps{}) + kSumOps;
 }
 
+// The scene's numbers and the sample rounded to R, the model computed in R.
+template <class R>
+R intensity_as(const Light& light, const SceneObject& o, const SurfaceSample& s) {
+  using V = glm::vec<3, R>;
+  const V l(light.direction), n(s.n), v(s.v);
+  return lambert(l, R(o.shade) * R(s.pattern), n) + highlight(l, R(o.glossiness), R(o.exponent), n, v) +
+         R(o.reflectivity) * R(s.reflected) + R(light.ambient);
+}
+
 inline Real intensity(const Light& light, const SceneObject& o, const SurfaceSample& s) {
-  return lambert(light, o.shade * s.pattern, s.n) + highlight(light, o.glossiness, o.exponent, s.n, s.v) +
-         o.reflectivity * s.reflected + light.ambient;
+  return intensity_as<Real>(light, o, s);
 }
 
 }  // namespace fb76

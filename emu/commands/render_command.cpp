@@ -116,7 +116,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--filter", options->filter, std::string("Read every texture through this filter: ") + kFilterNames)
       ->check(CLI::IsMember({"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"}));
   cmd->add_option("--arith", options->arith,
-                  std::string("Arithmetic of the subdivision (default: the scene's, else double): ") + kArithmeticNames)
+                  std::string("Arithmetic of the subdivision and shading (default: the scene's, else double): ") + kArithmeticNames)
       ->check(CLI::IsMember(arithmetic_names()));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
   cmd->callback([options] { run_render(*options); });

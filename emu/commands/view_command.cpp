@@ -17,6 +17,7 @@
 #include "emu/viewer/viewer_window.hpp"
 #include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
+#include "renderer/arithmetic.hpp"
 
 namespace fb76 {
 
@@ -37,6 +38,7 @@ struct ViewCommandOptions {
   std::optional<double> break_at_time;
   std::optional<int> pace_1976;
   std::optional<std::string> memory;
+  std::optional<std::string> arith;  // of a scene's render; none: the scene's own
   std::optional<std::string> zoom, dock, keys, select, reference, compare;
   bool decimal = false, no_labels = false;
   ViewerOptions viewer;
@@ -88,7 +90,8 @@ int view_scene(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(o.layout.value_or("utah"));
   Memory memory(layout.memory_words());
   RunControl control;
-  LiveRender live(o.input, layout, memory, control);
+  LiveRender live(o.input, layout, memory, control,
+                  o.arith ? arithmetic_named(*o.arith) : std::optional<Arithmetic>{});
   const std::optional<ReferencePicture> reference = reference_of(o, layout);
   apply_machine_options(o, control);
 
@@ -184,6 +187,8 @@ void reject_contradictions(const ViewCommandOptions& o) {
                              pausing + " holds it there first: use --when-paused, or --after-frames N");
   if (o.viewer.after_reloads > 0 && !is_scene(o))
     throw CommandExit(2, "fb76: --after-reloads needs a scene (.toml) to reload, not a memory image");
+  if (o.arith && !is_scene(o))
+    throw CommandExit(2, "fb76: --arith chooses a render's arithmetic: give a scene (.toml), not a memory image");
   if (is_scene(o) && (o.band || o.contents))
     throw CommandExit(2, "fb76: --band and --contents describe a memory image; a scene's render says where it is");
   if (o.compare && !o.reference) throw CommandExit(2, "fb76: --compare needs a --reference picture");
@@ -258,6 +263,10 @@ void add_view_command(CLI::App& app) {
       ->required()->check(CLI::ExistingFile);
   cmd->add_option("--layout", o->layout, std::string("Band layout: ") + kLayoutNames + " (a memory image: as recorded beside it)")
       ->check(CLI::IsMember({"utah", "single-band"}));
+  cmd->add_option("--arith", o->arith,
+                  std::string("A scene's arithmetic of the subdivision and shading (default: the scene's, else double): ") +
+                      kArithmeticNames)
+      ->check(CLI::IsMember(arithmetic_names()));
   cmd->add_option("--band", o->band, "A memory image of a band's planes: which band")->check(CLI::NonNegativeNumber);
   cmd->add_option("--contents", o->contents, "A memory image: 'planes' of a band or the 'display' picture")
       ->check(CLI::IsMember({"planes", "display"}));

@@ -23,8 +23,10 @@ namespace fb76 {
 
 class LiveRender {
  public:
-  // Reads the scene (its errors propagate: the command reports them) and sets the clock.
-  LiveRender(std::filesystem::path scene, const BandLayout& layout, Memory& memory, RunControl& control);
+  // Reads the scene (its errors propagate: the command reports them) and sets the clock. An
+  // `arith` given replaces the scene's own ([render] arith), at every reload too.
+  LiveRender(std::filesystem::path scene, const BandLayout& layout, Memory& memory, RunControl& control,
+             std::optional<Arithmetic> arith = std::nullopt);
   ~LiveRender();
   LiveRender(const LiveRender&) = delete;
   LiveRender& operator=(const LiveRender&) = delete;
@@ -43,13 +45,14 @@ class LiveRender {
   const std::filesystem::path& scene_path() const { return path_; }
 
  private:
-  static Scene read_reporting(const std::filesystem::path& path);
+  Scene read_reporting(const std::filesystem::path& path) const;
   void adopt(Scene scene);
 
   std::filesystem::path path_;
   BandLayout layout_;
   Memory& memory_;
   RunControl& control_;
+  std::optional<Arithmetic> arith_;
   Scene scene_;
   std::optional<DepthMapping> depth_;
   // The job's running counts for the emulated clock: handed over when the job starts (on the

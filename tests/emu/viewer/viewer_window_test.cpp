@@ -525,6 +525,8 @@ TEST_F(ViewerWindow, RejectsContradictoryOptions) {
       {"view " + dump.string() + shot + " --when-paused", "a memory image never pauses"},
       {"view " + dump.string() + " --band 7 --contents planes", "--band 7: the layout has bands 0 to 3"},
       {"view " + scene() + " --band 1", "--band and --contents describe a memory image"},
+      {"view " + dump.string() + " --arith fp11", "--arith chooses a render's arithmetic"},
+      {"view " + scene() + " --arith fp12", "--arith: fp12 not in"},
       {"view " + dump.string() + " --compare difference", "--compare needs a --reference"},
       {"view " + dump.string() + " --zoom 1/3", "--zoom 1/3: expected 1/4, 1/2 or a whole number"},
       {"view " + dump.string() + " --keys plus,bogus", "--keys: unknown key 'bogus'"},

@@ -20,6 +20,7 @@ add_executable(fb76_tests
   emu/scene_inputs_test.cpp
   emu/stop_description_test.cpp
   emu/unibus_test.cpp
+  emu/viewer/live_render_test.cpp
   emu/viewer/memory_rows_test.cpp
   emu/viewer/pixel_inspector_test.cpp
   emu/viewer/plane_statistics_test.cpp

@@ -20,6 +20,7 @@ add_executable(fb76_tests
   emu/scene_inputs_test.cpp
   emu/stop_description_test.cpp
   emu/unibus_test.cpp
+  emu/viewer/live_render_test.cpp
   emu/viewer/memory_rows_test.cpp
   emu/viewer/pixel_inspector_test.cpp
   emu/viewer/plane_statistics_test.cpp
@@ -38,11 +39,13 @@ add_executable(fb76_tests
   renderer/arithmetic_modes_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/fixed_point_test.cpp
   renderer/fp11_float_test.cpp
   renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
+  renderer/shading_in_test.cpp
   renderer/subdivision_test.cpp
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp

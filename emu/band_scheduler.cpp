@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "emu/job_warnings.hpp"
 #include "renderer/band_renderer.hpp"
+#include "renderer/scene_descent.hpp"
 #include "renderer/screen_scene.hpp"
 
 namespace fb76 {
@@ -52,8 +54,13 @@ void clear_band(Machine& machine, RenderStats& stats) {
 JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, const JobHooks& hooks) {
   Machine machine(memory, layout);
   const auto start = std::chrono::steady_clock::now();
-  const ScreenScene screen(scene, layout.width(), layout.height());
-  JobResult job{Film(layout.width(), layout.height()), screen.depth, {}, {}, {}, {}};
+  // A flat scene is mapped to the screen once; a scene tree is descended band by band.
+  std::optional<ScreenScene> flat;
+  std::optional<SceneDescent> descent;
+  if (scene.tree) descent.emplace(scene, layout.width(), layout.height());
+  else flat.emplace(scene, layout.width(), layout.height());
+  const DepthRange& depth_range = descent ? descent->depth_range() : flat->depth_range;
+  JobResult job{Film(layout.width(), layout.height()), depth_range.mapping, {}, {}, {}, {}, {}};
   FrameBufferDevice& device = machine.device();
   if (hooks.started) hooks.started(LiveJob{&job.stats, &device});
 
@@ -62,7 +69,8 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
     device.set_use(BusUse::clear);
     clear_band(machine, job.stats);
     device.set_use(BusUse::render);
-    render_band(screen, layout, band, machine.driver(), job.stats, hooks.render);
+    if (descent) descent->render_band(layout, band, machine.driver(), job.stats, hooks.render);
+    else render_band(*flat, layout, band, machine.driver(), job.stats, hooks.render);
     if (hooks.after_band) hooks.after_band(band, memory);
     device.set_use(BusUse::spool);
     spool_band(layout, band, machine, job.film, job.stats);
@@ -74,7 +82,8 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
   job.transfers = device.transfers();
   job.time = emulated_time(job_counts(job.stats, job.transfers));
   job.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  job.warnings = job_warnings(job.stats, screen.depth_range);
+  job.warnings = job_warnings(job.stats, depth_range);
+  if (descent) job.working_set = descent->working_set();
   return job;
 }
 

@@ -20,6 +20,7 @@
 #include "renderer/band_renderer.hpp"
 #include "renderer/render_stats.hpp"
 #include "renderer/scene.hpp"
+#include "renderer/working_set.hpp"
 
 namespace fb76 {
 
@@ -30,6 +31,7 @@ struct JobResult {
   std::array<DeviceTransfers, kBusUses> transfers{};  // Unibus cycles at the device, by use
   EmulatedTime time;  // what the job took the 1976 machine (the clock and its cost table)
   std::vector<std::string> warnings;  // for the user (emu/job_warnings.hpp)
+  WorkingSet working_set;  // of a scene tree: what the descent touched (renderer/working_set.hpp)
 };
 
 // What a job has done so far, readable on the render thread while it runs (for the clock).

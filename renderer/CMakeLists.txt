@@ -14,6 +14,8 @@ add_library(fb76_renderer
   oiio_texture_filter.cpp
   render_stats.cpp
   scene_reader.cpp
+  scene_descent.cpp
+  scene_tree.cpp
   screen_scene.cpp
   subdivision.cpp
   subdivision_in.cpp
@@ -22,7 +24,8 @@ add_library(fb76_renderer
   texture_filter.cpp
   texture_footprint.cpp
   texture_sources.cpp
-  toml_file.cpp)
+  toml_file.cpp
+  working_set.cpp)
 target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm

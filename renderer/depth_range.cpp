@@ -20,18 +20,20 @@ struct Extent {
 // The eye depths of all control points; a patch file whose points have no finite eye depth (too
 // large for double arithmetic once seen from the camera) is named in the error, as the scene
 // names it ([[object]] patches = ...).
-Extent eye_depths(const Scene& scene, const ScreenProjection& projection) {
+Extent eye_depths(const ScreenProjection& projection, const PatchWalk& walk) {
   Extent e;
-  for (const SceneObject& object : scene.objects)
-    for (const BezierPatch& patch : object.patches)
-      for (const Vec3& p : patch.p) {
-        const Real z = projection.eye_depth(p);
-        if (!std::isfinite(z))
-          throw InputError(object.name, 0, "a control point's eye depth is not finite: its coordinates are too large to render");
-        if (z < e.lo) e.lo = z, e.nearest = &object;
-        if (z > e.hi) e.hi = z, e.farthest = &object;
-      }
-  if (scene.objects.empty()) e.lo = 0, e.hi = 1;
+  bool any = false;
+  walk([&](const SceneObject& object, const BezierPatch& patch) {
+    any = true;
+    for (const Vec3& p : patch.p) {
+      const Real z = projection.eye_depth(p);
+      if (!std::isfinite(z))
+        throw InputError(object.name, 0, "a control point's eye depth is not finite: its coordinates are too large to render");
+      if (z < e.lo) e.lo = z, e.nearest = &object;
+      if (z > e.hi) e.hi = z, e.farthest = &object;
+    }
+  });
+  if (!any) e.lo = 0, e.hi = 1;
   return e;
 }
 
@@ -45,7 +47,14 @@ std::string number(Real x) {
 }  // namespace
 
 DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projection) {
-  const Extent e = eye_depths(scene, projection);
+  return choose_depth_range(scene, projection, [&scene](const PatchVisit& visit) {
+    for (const SceneObject& object : scene.objects)
+      for (const BezierPatch& patch : object.patches) visit(object, patch);
+  });
+}
+
+DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projection, const PatchWalk& walk) {
+  const Extent e = eye_depths(projection, walk);
   if (!std::isfinite(e.hi - e.lo))
     throw InputError(e.farthest->name, 0, "its control points' eye depths reach " + number(e.hi) + ", those of " +
                                               e.nearest->name + " " + number(e.lo) + ": too wide a span to render");

@@ -3,6 +3,7 @@
 // when it had to be chosen for the user.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "framebuffer/depth_mapping.hpp"
@@ -22,6 +23,12 @@ struct DepthRange {
 // costs no precision) and the note says so. A range that is not finite (coordinates beyond what
 // double arithmetic can hold) is an error.
 DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projection);
+
+// The same for a scene whose patches are given by a walk (a scene tree: every placed patch, with
+// the object it belongs to), for which scene.objects is empty.
+using PatchVisit = std::function<void(const SceneObject& object, const BezierPatch& world)>;
+using PatchWalk = std::function<void(const PatchVisit& visit)>;
+DepthRange choose_depth_range(const Scene& scene, const ScreenProjection& projection, const PatchWalk& walk);
 
 inline constexpr double kNearOfFar = 1e-6;
 

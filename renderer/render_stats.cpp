@@ -11,6 +11,12 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
     os << std::left << std::setw(26) << name + ' ' << value << '\n';
   };
   line("bands", s.bands);
+  if (s.hierarchy.visited) {
+    line("tree nodes visited", s.hierarchy.visited);
+    line("tree nodes pruned", s.hierarchy.pruned);
+    line("tree nodes drawn coarse", s.hierarchy.coarse);
+    line("objects opened", s.hierarchy.opened);
+  }
   line("patches subdivided", s.patches);
   line("patches culled by band", s.patches_culled);
   line("subdivision steps", s.subdivision.splits);

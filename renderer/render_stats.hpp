@@ -12,11 +12,20 @@
 
 namespace fb76 {
 
+// What the descent of a scene tree did (renderer/scene_descent.hpp), summed over the bands.
+struct HierarchyCounts {
+  std::uint64_t visited = 0;  // nodes (instances, the root included) whose bound was looked at
+  std::uint64_t pruned = 0;   // of them, dropped with their subtree: the bound misses the view or band
+  std::uint64_t coarse = 0;   // of them, drawn as one patch: the bound projects under the coarse size
+  std::uint64_t opened = 0;   // patch-model instances whose patches went to the subdivision
+};
+
 struct RenderStats {
   int bands = 0;
   std::uint64_t patches = 0;         // patch x band pairs subdivided
   std::uint64_t patches_culled = 0;  // patch x band pairs whose screen bounds miss the band
-  SubdivisionCounts subdivision;
+  SubdivisionCounts subdivision;  // its ops include the descent's bounds (the levels above it)
+  HierarchyCounts hierarchy;      // all zero for a flat scene
   std::uint64_t visit_pool_used = 0;     // visits beyond the patches' own (renderer/work_bound.hpp)
   Fp11Errors arithmetic;  // what the FP11 modes' numbers reported (renderer/arithmetic.hpp)
   std::uint64_t fragments = 0;           // covered pixel centres inside the depth range

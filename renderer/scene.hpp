@@ -1,5 +1,6 @@
 // What a picture shows: a camera, one directional light with an ambient term, and objects made
-// of bicubic patches already placed in the world.
+// of bicubic patches already placed in the world; or, when the scene names models, a tree of
+// instances of them (renderer/scene_tree.hpp).
 #pragma once
 
 #include <filesystem>
@@ -32,10 +33,23 @@ struct Light {
   Real ambient = 0;
 };
 
+struct SceneTree;  // renderer/scene_tree.hpp
+
+// How the renderer descends a scene tree (docs/hierarchy.md). A flat scene has no tree and
+// ignores them.
+struct DescentOptions {
+  bool prune = true;  // skip a node whose bound misses the view volume or the band
+  bool lod = true;    // draw a node whose bound projects under coarse_pixels as one patch
+  Real coarse_pixels = 1;
+};
+
 struct Scene {
   Camera camera;
   Light light;
-  std::vector<SceneObject> objects;
+  std::vector<SceneObject> objects;  // empty when the scene has a tree: its objects are in it
+  // The models and instances, if the scene defines any (shared: scenes are copied, trees are not).
+  std::shared_ptr<const SceneTree> tree;
+  DescentOptions descent;
   // Depth range of the 16-bit depth words; unset means "set tightly from the scene's bounds".
   std::optional<Real> near;
   std::optional<Real> far;

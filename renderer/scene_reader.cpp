@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <set>
 #include <string>
@@ -12,6 +13,7 @@
 #include "framebuffer/picture_import.hpp"
 #include "renderer/input_error.hpp"
 #include "renderer/newell_format.hpp"
+#include "renderer/scene_tree.hpp"
 #include "renderer/toml_file.hpp"
 
 namespace fb76 {
@@ -258,18 +260,16 @@ std::shared_ptr<const SurfaceTexture> read_texture(const std::filesystem::path& 
   return std::make_shared<const SurfaceTexture>(std::move(texture), *filter, picture_file);
 }
 
-SceneObject read_object(const std::filesystem::path& file, const toml::table& t, int number) {
-  const std::string context = "[[object]] number " + std::to_string(number);
-  TableReader r(file, t, context,
-                {"patches", "shade", "translate", "rotate", "scale", "texture", "glossiness", "exponent",
-                 "reflectivity"});
+// The patches and material of an [[object]] or a patch model; `keys` are the ones its table may
+// hold besides them.
+SceneObject read_patch_object(const std::filesystem::path& file, const toml::table& t, const std::string& context,
+                              std::set<std::string> keys) {
+  keys.insert({"patches", "shade", "texture", "glossiness", "exponent", "reflectivity"});
+  TableReader r(file, t, context, std::move(keys));
   if (!r.has("patches"))
     throw InputError(file, static_cast<int>(t.source().begin.line),
                      context + " needs 'patches', the patch file");
   const std::string name = r.string("patches", "");
-  if (r.has("scale") && r.number("scale", 1, -1e30, 1e30) == 0)
-    r.fail_at("scale", "scale must not be zero");
-
   SceneObject object;
   object.name = name;
   object.shade = r.number("shade", 1, 0, 1);
@@ -278,17 +278,134 @@ SceneObject read_object(const std::filesystem::path& file, const toml::table& t,
   object.reflectivity = r.number("reflectivity", 0, 0, 1);
   object.patches = read_patches(r, file.parent_path() / name, context);
   if (const toml::node* texture = t.get("texture")) object.texture = read_texture(file, *texture, context);
+  return object;
+}
+
+void check_scale(const TableReader& r) {
+  if (r.has("scale") && r.number("scale", 1, -1e30, 1e30) == 0) r.fail_at("scale", "scale must not be zero");
+}
+
+SceneObject read_object(const std::filesystem::path& file, const toml::table& t, int number) {
+  const std::string context = "[[object]] number " + std::to_string(number);
+  const TableReader r(file, t, context,
+                      {"patches", "shade", "translate", "rotate", "scale", "texture", "glossiness", "exponent",
+                       "reflectivity"});
+  if (!r.has("patches"))
+    throw InputError(file, static_cast<int>(t.source().begin.line), context + " needs 'patches', the patch file");
+  check_scale(r);
+  SceneObject object = read_patch_object(file, t, context, {"translate", "rotate", "scale"});
   const Mat4 world_from_object = object_transform(r);
   for (BezierPatch& patch : object.patches)
     for (Vec3& p : patch.p) p = Vec3(world_from_object * Vec4(p, 1));
   return object;
 }
 
+// ---- Named models and their instances (renderer/scene_tree.hpp) ----
+
+using ModelNames = std::map<std::string, std::uint32_t, std::less<>>;
+
+std::string defined_names(const ModelNames& names) {
+  std::string list;
+  for (const auto& [name, index] : names) list += (list.empty() ? "" : ", ") + name;
+  return list.empty() ? "none" : list;
+}
+
+Instance read_instance(const std::filesystem::path& file, const toml::node& node, const std::string& context,
+                       const ModelNames& names) {
+  if (!node.is_table())
+    throw InputError(file, static_cast<int>(node.source().begin.line),
+                     context + " must be a table { model = \"name\", translate = [...], ... }");
+  const toml::table& t = *node.as_table();
+  const TableReader r(file, t, context, {"model", "translate", "rotate", "scale"});
+  if (!r.has("model"))
+    throw InputError(file, static_cast<int>(t.source().begin.line), context + " needs 'model', the model's name");
+  const std::string name = r.string("model", "");
+  const auto found = names.find(name);
+  if (found == names.end())
+    r.fail_at("model", "undefined model '" + name + "' in " + context + ": the scene defines " + defined_names(names));
+  check_scale(r);
+  Instance instance;
+  instance.model = found->second;
+  instance.identity = !r.has("translate") && !r.has("rotate") && !r.has("scale");
+  instance.transform = object_transform(r);
+  instance.line = static_cast<int>(t.source().begin.line);
+  return instance;
+}
+
+// An array of instance tables ([[instance]] or a group's 'instances').
+void read_instances(const std::filesystem::path& file, const toml::node& node, const std::string& context,
+                    const ModelNames& names, std::vector<Instance>& into) {
+  const toml::array* list = node.as_array();
+  if (!list)
+    throw InputError(file, static_cast<int>(node.source().begin.line),
+                     context + " must be an array of tables, one per instance");
+  int number = 0;
+  for (const toml::node& item : *list)
+    into.push_back(read_instance(file, item, context + " number " + std::to_string(++number), names));
+}
+
+// [models.NAME] tables: each a patch model (patches = ...) or a group (instances = [...]).
+void read_models(const std::filesystem::path& file, const toml::node& node, SceneTree& tree, ModelNames& names) {
+  const toml::table* table = node.as_table();
+  if (!table)
+    throw InputError(file, static_cast<int>(node.source().begin.line), "'models' must be a table of [models.NAME]");
+  for (auto&& [key, value] : *table) {
+    names.emplace(std::string(key.str()), static_cast<std::uint32_t>(tree.models.size()));
+    Model model;
+    model.name = std::string(key.str());
+    model.line = static_cast<int>(value.source().begin.line);
+    tree.models.push_back(std::move(model));
+  }
+  for (auto&& [key, value] : *table) {
+    Model& model = tree.models[names.find(key.str())->second];
+    const std::string context = "[models." + model.name + "]";
+    if (!value.is_table())
+      throw InputError(file, model.line, context + " must be a table");
+    const toml::table& t = *value.as_table();
+    if (t.contains("instances") == t.contains("patches"))
+      throw InputError(file, model.line, context + " needs either 'patches' (a patch model) or 'instances' (a group)");
+    if (t.contains("patches")) {
+      model.object = read_patch_object(file, t, context, {});
+    } else {
+      const TableReader r(file, t, context, {"instances"});
+      read_instances(file, *t.get("instances"), "'instances' of " + context, names, model.instances);
+    }
+  }
+}
+
+// The tree of a scene that names models or instances: the root holds the [[object]]s (already in
+// the world) and then the [[instance]]s.
+std::shared_ptr<const SceneTree> read_tree(const std::filesystem::path& file, const toml::table& root,
+                                           std::vector<SceneObject> objects, const std::vector<int>& object_lines) {
+  auto tree = std::make_shared<SceneTree>();
+  tree->file = file;
+  ModelNames names;
+  if (const toml::node* models = root.get("models")) read_models(file, *models, *tree, names);
+  Model scene;
+  scene.name = "the scene";
+  scene.line = 1;
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    Model object;
+    object.name = "[[object]] number " + std::to_string(k + 1);
+    object.line = object_lines[k];
+    object.object = std::move(objects[k]);
+    scene.instances.push_back(Instance{static_cast<std::uint32_t>(tree->models.size()), true, Mat4(1), object_lines[k]});
+    tree->models.push_back(std::move(object));
+  }
+  if (const toml::node* instances = root.get("instance"))
+    read_instances(file, *instances, "[[instance]]", names, scene.instances);
+  tree->root = static_cast<std::uint32_t>(tree->models.size());
+  tree->models.push_back(std::move(scene));
+  finish_tree(*tree);
+  return tree;
+}
+
 }  // namespace
 
 Scene read_scene(const std::filesystem::path& path) {
   const toml::table root = read_toml_file(path);
-  TableReader top(path, root, "the scene", {"camera", "light", "object", "environment", "render"});
+  TableReader top(path, root, "the scene",
+                  {"camera", "light", "object", "environment", "render", "models", "instance"});
 
   Scene scene;
   scene.camera = read_camera(path, subtable(path, root, "camera", true), scene);
@@ -298,12 +415,21 @@ Scene read_scene(const std::filesystem::path& path) {
     scene.environment = read_environment(path, subtable(path, root, "environment", true), scene);
 
   const toml::node* objects = root.get("object");
-  if (!objects) throw InputError(path, 1, "no [[object]]: a scene needs at least one object");
-  const toml::array* list = objects->as_array();
-  if (!list || !list->is_array_of_tables())
-    top.fail(*objects, "'object' must be an array of tables [[object]]");
-  int number = 0;
-  for (const toml::node& node : *list) scene.objects.push_back(read_object(path, *node.as_table(), ++number));
+  const bool has_tree = root.contains("models") || root.contains("instance");
+  if (!objects && !root.contains("instance"))
+    throw InputError(path, 1, "no [[object]] or [[instance]]: a scene needs at least one object");
+  std::vector<int> object_lines;
+  if (objects) {
+    const toml::array* list = objects->as_array();
+    if (!list || !list->is_array_of_tables())
+      top.fail(*objects, "'object' must be an array of tables [[object]]");
+    int number = 0;
+    for (const toml::node& node : *list) {
+      scene.objects.push_back(read_object(path, *node.as_table(), ++number));
+      object_lines.push_back(static_cast<int>(node.source().begin.line));
+    }
+  }
+  if (has_tree) scene.tree = read_tree(path, root, std::move(scene.objects), object_lines), scene.objects.clear();
   return scene;
 }
 

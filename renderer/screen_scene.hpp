@@ -22,6 +22,9 @@ struct ScreenPatchEntry {
 
 struct ScreenScene {
   ScreenScene(const Scene& scene, int width, int height);
+  // With the depth range chosen elsewhere and no patches yet: a scene tree's descent fills
+  // `patches` band by band (renderer/scene_descent.hpp).
+  ScreenScene(const Scene& scene, int width, int height, const DepthRange& range);
 
   const Scene& scene;
   int width, height;
@@ -32,6 +35,10 @@ struct ScreenScene {
 
   DepthClip clip() const;
 };
+
+// A world patch of an object mapped to the screen, with the rows its control points reach.
+ScreenPatchEntry screen_patch_entry(const ScreenProjection& projection, const SceneObject& object,
+                                    const BezierPatch& world);
 
 // The mapping of choose_depth_range (renderer/depth_range.hpp).
 DepthMapping tight_depth_range(const Scene& scene, const ScreenProjection& projection);

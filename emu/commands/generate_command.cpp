@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "emu/commands/city_scene.hpp"
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/messages_to_stderr.hpp"
 #include "emu/commands/patch_file_text.hpp"
+#include "framebuffer/output_file.hpp"
 #include "framebuffer/output_set.hpp"
 #include "framebuffer/picture_export.hpp"
 #include "framebuffer/picture_import.hpp"
@@ -27,6 +31,8 @@ struct GenerateOptions {
   std::string from;
   int size = 256;
   std::optional<std::uint32_t> seed;
+  std::uint64_t count = 1000;                           // city: objects
+  std::string teapot = "fixtures/newell-teapot.txt";    // city: the teapot's patches, copied beside the scene
 };
 
 // A name a picture reader would take for a picture (PNG, TIFF, OpenEXR, JPEG).
@@ -60,8 +66,39 @@ std::string contents_of(const GenerateOptions& o) {
   return anamorph_text();
 }
 
+// A file's bytes, or a FileError naming it.
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path + ": cannot be read");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The city: its scene and, beside it, its two patch files named after it.
+void run_generate_city(const GenerateOptions& o) {
+  if (std::filesystem::path(o.output).extension() != ".toml")
+    throw CommandExit(2, "fb76: generate city writes a scene: name it .toml, not " + o.output);
+  const std::filesystem::path scene(o.output);
+  const std::string stem = scene.stem().string();
+  const std::filesystem::path teapot = scene.parent_path() / (stem + "-teapot.txt");
+  const std::filesystem::path building = scene.parent_path() / (stem + "-building.txt");
+  OutputSet outputs;
+  outputs.add_input(o.teapot, "the teapot's patches (--teapot)");
+  const std::size_t scene_out = outputs.add_output(scene, "the scene");
+  const std::size_t teapot_out = outputs.add_output(teapot, "the teapot's patches");
+  const std::size_t building_out = outputs.add_output(building, "the building's patches");
+  outputs.set_contents(scene_out, city_scene_text(o.count, teapot.filename().string(), building.filename().string()));
+  outputs.set_contents(teapot_out, file_text(o.teapot));
+  outputs.set_contents(building_out, patch_file_text(building_patches(), "The building of fb76 generate city: a box "
+                                                                          "of four walls and a roof, flat bicubic patches."));
+  outputs.commit();
+  const MessagesToStderr messages(outputs.writes_standard_output());
+  std::cout << "wrote " << o.output << ", " << teapot.string() << " and " << building.string() << " (" << o.count
+            << " objects)\n";
+}
+
 // The output is checked before the pattern is made, and refused if it is the photograph.
 void run_generate(const GenerateOptions& o) {
+  if (o.source == "city") return run_generate_city(o);
   if (o.source == "photo" && o.from.empty()) throw CommandExit(2, "fb76: generate photo needs --from PICTURE");
   if (o.source != "anamorph") check_png_name(o.output);
   if (o.source == "anamorph" && is_picture_name(o.output))
@@ -84,13 +121,19 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("source", o->source,
                   "grid (fig. 2), sketch (fig. 3), photo (fig. 4, with --from), anamorph (fig. 5, a patch file), "
                   "fourier (fig. 6); room (the environment of figs. 8 and 10, 2*size x size); checker, zoneplate "
-                  "(aliasing measurements)")
+                  "(aliasing measurements); city (a scene tree of --count teapots and buildings, docs/hierarchy.md)")
       ->required()
-      ->check(CLI::IsMember({"grid", "sketch", "photo", "anamorph", "fourier", "room", "checker", "zoneplate"}));
+      ->check(CLI::IsMember({"grid", "sketch", "photo", "anamorph", "fourier", "room", "checker", "zoneplate", "city"}));
   cmd->add_option("-o,--output", o->output, "File to write: .png for patterns, .txt for the patch")->required();
   cmd->add_option("--from", o->from, "photo: the photograph to reduce")->check(CLI::ExistingFile);
   cmd->add_option("--size", o->size, "Pattern size in texels")->check(CLI::Range(8, 4096))->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the sketch's jitter or the Fourier phases");
+  cmd->add_option("--count", o->count, "city: how many objects")
+      ->check(CLI::Range(std::uint64_t{1}, kCityMaxCount))
+      ->capture_default_str();
+  cmd->add_option("--teapot", o->teapot, "city: the teapot's patch file, copied beside the scene")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
   cmd->callback([o] { run_generate(*o); });
 }
 

@@ -7,6 +7,7 @@ target_link_libraries(fb76_reference PUBLIC fb76_renderer PRIVATE fb76_warnings)
 add_library(fb76_commands
   accuracy_command.cpp
   arithmetic_accuracy.cpp
+  camera_orbit.cpp
   city_scene.cpp
   console_commands.cpp
   depth_study.cpp

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "emu/band_scheduler.hpp"
+#include "emu/commands/camera_orbit.hpp"
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/messages_to_stderr.hpp"
 #include "emu/commands/render_outputs.hpp"
@@ -28,7 +29,33 @@ struct RenderOptions {
   std::string filter;
   std::string arith;  // empty: the scene's ([render] arith, double by default)
   bool stats = false;
+  std::string lod = "on";    // a scene tree's level of detail (docs/hierarchy.md)
+  std::string prune = "on";  // a scene tree's pruning (off: for comparison only)
+  int orbit_frames = 0;      // render this many frames round the look-at point, reporting the working set
 };
+
+// The working set of each frame of an orbit, and how much of it the frame before held.
+void run_orbit(const RenderOptions& o, const Scene& scene, const BandLayout& layout, RenderOutputs& outputs) {
+  std::cout << "frame  models  (in previous)  patches  (in previous)  bytes  host ms  emulated s\n";
+  WorkingSet previous;
+  std::optional<JobResult> last;
+  for (int frame = 0; frame < o.orbit_frames; ++frame) {
+    Scene moved = scene;
+    moved.camera = orbit_camera(scene.camera, frame, o.orbit_frames);
+    Memory memory(layout.memory_words());
+    last.emplace(run_job(moved, layout, memory));
+    const JobResult& job = *last;
+    const WorkingSet& now = job.working_set;
+    const SharedCounts shared = shared_with(now, previous);
+    std::cout << frame << "  " << now.models.size() << "  " << shared.models << "  " << now.patches.size() << "  "
+              << shared.patches << "  " << now.bytes << "  " << std::fixed << std::setprecision(1)
+              << job.stats.wall_seconds * 1000 << "  " << job.time.total().nominal << std::defaultfloat << '\n';
+    previous = now;
+  }
+  outputs.set_picture(last->film, last->depth);
+  outputs.commit();
+  std::cout << "wrote " << o.picture << " (the last frame)\n";
+}
 
 void run_render(const RenderOptions& o) {
   const BandLayout layout = *layout_named(o.layout);
@@ -43,6 +70,12 @@ void run_render(const RenderOptions& o) {
     for (SceneObject& object : scene.objects)
       if (object.texture) object.texture = with_filter(*object.texture, *filter_named(o.filter));
   if (!o.arith.empty()) scene.arith = *arithmetic_named(o.arith);
+  scene.descent.lod = o.lod == "on";
+  scene.descent.prune = o.prune == "on";
+  if (o.orbit_frames > 0) {
+    if (!scene.tree) throw CommandExit(2, "fb76: --orbit-frames needs a scene tree ([models] or [[instance]])");
+    return run_orbit(o, scene, layout, outputs);
+  }
   Memory memory(layout.memory_words());
   JobHooks hooks;
   if (o.dump_band && outputs.has_dump())
@@ -80,6 +113,10 @@ void run_render(const RenderOptions& o) {
                 << " (" << t.status << " FBCS, " << t.address_loads << " FBWA, " << t.data_reads
                 << " FBDB reads, " << t.data_writes << " FBDB writes)\n";
     }
+    if (scene.tree)
+      std::cout << "working set               " << job.working_set.models.size() << " models, "
+                << job.working_set.patches.size() << " patches, " << job.working_set.bytes
+                << " bytes (docs/hierarchy.md)\n";
     print_emulated_time(std::cout, job.time);
     std::cout << "host time                 " << std::fixed << std::setprecision(1) << job.stats.wall_seconds * 1000
               << " ms\n" << std::defaultfloat;
@@ -113,6 +150,16 @@ void add_render_command(CLI::App& app) {
                   std::string("Arithmetic of the subdivision (default: the scene's, else double): ") + kArithmeticNames)
       ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
+  cmd->add_option("--lod", options->lod, "A scene tree's level of detail: on (a node under a pixel is one patch) or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--prune", options->prune, "A scene tree's pruning of nodes outside the view or band: on or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--orbit-frames", options->orbit_frames,
+                  "Render N frames round the look-at point and print each frame's working set (a scene tree)")
+      ->check(CLI::Range(1, 100000))
+      ->excludes("--dump");
   cmd->callback([options] { run_render(*options); });
 }
 

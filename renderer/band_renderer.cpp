@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "renderer/environment.hpp"
@@ -37,8 +38,7 @@ class FragmentStore {
                 RenderStats& stats, const RenderHooks& hooks)
       : scene_(scene), first_line_(layout.band_first_line(band)), port_(port), stats_(stats), hooks_(hooks) {}
 
-  void store(std::size_t index, const Fragment& f) {
-    const ScreenPatchEntry& patch = scene_.patches[index];
+  void store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f) {
     ++stats_.fragments;
     const int line = f.y - first_line_;
     const DepthWord depth = scene_.depth.encode(f.eye_depth);
@@ -201,36 +201,46 @@ class CatmullStore {
 
 }  // namespace
 
+struct BandPatches::Stores {
+  FragmentStore store;
+  CatmullStore catmull;
+};
+
+BandPatches::BandPatches(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
+                         RenderStats& stats, const RenderHooks& hooks)
+    : scene_(scene), y0_(layout.band_first_line(band)), y1_(y0_ + layout.band_lines()),
+      window_{0, layout.width(), y0_, y1_}, clip_(scene.clip()), stats_(stats), hooks_(hooks),
+      pool_(visit_pool(scene.width, scene.height)),
+      stores_(std::make_unique<Stores>(Stores{FragmentStore(scene, layout, band, port, stats, hooks),
+                                              CatmullStore(scene, layout, band, port, stats)})) {}
+
+BandPatches::~BandPatches() = default;
+
+void BandPatches::draw(std::size_t index, const ScreenPatchEntry& patch) {
+  // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
+  if (patch.y_max < y0_ + 0.5 || patch.y_min > y1_ - 0.5) {
+    ++stats_.patches_culled;
+    return;
+  }
+  ++stats_.patches;
+  if (hooks_.before_patch) hooks_.before_patch(index);
+  const std::uint64_t allowance = visit_allowance(pool_, stats_.visit_pool_used);
+  const std::uint64_t visits_before = stats_.subdivision.visits;
+  const SurfaceTexture* texture = patch.object->texture.get();
+  if (texture && texture->filter() == FilterKind::catmull) {
+    subdivide_into_leaves_in(scene_.scene.arith, patch.screen, window_, clip_, allowance, stats_.subdivision,
+                             stats_.arithmetic, [&](const Leaf& leaf) { stores_->catmull.store(patch, leaf); });
+  } else {
+    subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, allowance, stats_.subdivision, stats_.arithmetic,
+                 [&](const Fragment& f) { stores_->store.store(index, patch, f); });
+  }
+  stats_.visit_pool_used += pool_drawn(stats_.subdivision.visits - visits_before);
+}
+
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
                  RenderStats& stats, const RenderHooks& hooks) {
-  const int y0 = layout.band_first_line(band), y1 = y0 + layout.band_lines();
-  const PixelWindow window{0, layout.width(), y0, y1};
-  const DepthClip clip = scene.clip();
-  FragmentStore store(scene, layout, band, port, stats, hooks);
-  CatmullStore catmull(scene, layout, band, port, stats);
-
-  const std::uint64_t pool = visit_pool(scene.width, scene.height);
-  for (std::size_t index = 0; index < scene.patches.size(); ++index) {
-    const ScreenPatchEntry& patch = scene.patches[index];
-    // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
-    if (patch.y_max < y0 + 0.5 || patch.y_min > y1 - 0.5) {
-      ++stats.patches_culled;
-      continue;
-    }
-    ++stats.patches;
-    if (hooks.before_patch) hooks.before_patch(index);
-    const std::uint64_t allowance = visit_allowance(pool, stats.visit_pool_used);
-    const std::uint64_t visits_before = stats.subdivision.visits;
-    const SurfaceTexture* texture = patch.object->texture.get();
-    if (texture && texture->filter() == FilterKind::catmull) {
-      subdivide_into_leaves_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision,
-                               stats.arithmetic, [&](const Leaf& leaf) { catmull.store(patch, leaf); });
-    } else {
-      subdivide_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision, stats.arithmetic,
-                   [&](const Fragment& f) { store.store(index, f); });
-    }
-    stats.visit_pool_used += pool_drawn(stats.subdivision.visits - visits_before);
-  }
+  BandPatches patches(scene, layout, band, port, stats, hooks);
+  for (std::size_t index = 0; index < scene.patches.size(); ++index) patches.draw(index, scene.patches[index]);
 }
 
 }  // namespace fb76

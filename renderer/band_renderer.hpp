@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 #include "framebuffer/band_layout.hpp"
 #include "renderer/frame_buffer_port.hpp"
@@ -29,6 +30,31 @@ struct StoredFragment {
 struct RenderHooks {
   std::function<void(const StoredFragment&)> after_store;  // after every store of a fragment
   std::function<void(std::size_t patch)> before_patch;     // before each patch is subdivided
+};
+
+// One band's patches drawn one at a time, for a caller that makes them as it goes (a scene
+// tree's descent, renderer/scene_descent.hpp): draw() culls the patch by the band's rows or
+// subdivides it and stores its fragments, exactly as render_band does for each of its patches.
+class BandPatches {
+ public:
+  BandPatches(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
+              RenderStats& stats, const RenderHooks& hooks);
+  ~BandPatches();
+  BandPatches(const BandPatches&) = delete;
+  BandPatches& operator=(const BandPatches&) = delete;
+  // `index` is what the hooks are told; `patch` must outlive the call only.
+  void draw(std::size_t index, const ScreenPatchEntry& patch);
+
+ private:
+  struct Stores;
+  const ScreenScene& scene_;
+  int y0_, y1_;
+  PixelWindow window_;
+  DepthClip clip_;
+  RenderStats& stats_;
+  const RenderHooks& hooks_;
+  std::uint64_t pool_;
+  std::unique_ptr<Stores> stores_;
 };
 
 // Assumes the band's planes hold what the caller wants tested against (normally cleared).

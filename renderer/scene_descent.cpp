@@ -38,10 +38,11 @@ void SceneDescent::render_band(const BandLayout& layout, int band, FrameBufferPo
                                const RenderHooks& hooks) {
   band_top_ = layout.band_first_line(band);
   band_bottom_ = band_top_ + layout.band_lines();
-  screen_.patches.clear();
-  world_.clear();
+  BandPatches drawer(screen_, layout, band, port, stats, hooks);
+  band_ = &drawer;
+  handed_ = 0;
   visit(tree_.root, WorldPlacement{}, 0, stats);
-  fb76::render_band(screen_, layout, band, port, stats, hooks);
+  band_ = nullptr;
 }
 
 SceneDescent::Footprint SceneDescent::footprint(const Bound& bound, const WorldPlacement& where, RenderStats& stats) const {
@@ -107,9 +108,9 @@ void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level
 void SceneDescent::hand(std::uint32_t m, std::uint32_t patch, const WorldPlacement& where, RenderStats& stats) {
   const SceneObject& object = *tree_.models[m].object;
   touched_.touch_patch(m, patch);
-  world_.push_back(placed(object.patches[patch], where));
+  const BezierPatch world = placed(object.patches[patch], where);
   if (!where.identity) stats.subdivision.ops += 16 * kPlaceOps;
-  screen_.patches.push_back(screen_patch_entry(screen_.projection, object, world_.back()));
+  band_->draw(handed_++, screen_patch_entry(screen_.projection, object, world));
 }
 
 }  // namespace fb76

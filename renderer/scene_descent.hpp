@@ -4,13 +4,12 @@
 // coarse size is drawn as one patch (its model's largest, which lies inside that sub-pixel
 // bound); otherwise it is opened. An opened patch model hands its patches, placed in the world,
 // to the band's subdivision (render_band): Catmull's subdivision is the last levels of the same
-// descent. With LOD off the band gets exactly the patches of the flat scene that can reach it,
+// descent. Each patch is placed, projected and drawn as the descent reaches it, so a band holds
+// one placed patch at a time, however large the scene. With LOD off the band gets exactly the patches of the flat scene that can reach it,
 // in the same order and the same numbers, so the picture is the flat loop's bit for bit.
 //
 // The recursion is as deep as the tree, which finish_tree bounds by kMaxNesting.
 #pragma once
-
-#include <deque>
 
 #include "framebuffer/band_layout.hpp"
 #include "renderer/band_renderer.hpp"
@@ -49,8 +48,9 @@ class SceneDescent {
 
   const Scene& scene_;
   const SceneTree& tree_;
-  ScreenScene screen_;            // its patches: the current band's
-  std::deque<BezierPatch> world_; // the band's placed patches (stable addresses for screen_)
+  ScreenScene screen_;            // projection and depth; no patches: each is drawn as it is made
+  BandPatches* band_ = nullptr;   // the band being drawn
+  std::size_t handed_ = 0;        // patches handed to it so far (their number for the hooks)
   Real band_top_ = 0, band_bottom_ = 0;
   WorkingSetRecorder touched_;
 };

@@ -66,7 +66,7 @@ std::string city_scene_text(std::uint64_t count, const std::string& teapot_file,
     << " teapots and buildings on a grid, as a tree of blocks\n"
        "# of four (docs/hierarchy.md). Block L holds 4^L objects; the root, the blocks the count calls for.\n"
        "[camera]\n"
-       "eye = " << vec(Vec3(-2 * s, -3 * s, 3 * s)) << "\n"
+       "eye = " << vec(Vec3(-2 * s, -3 * s, 6 * s)) << "\n"
        "look_at = " << vec(Vec3(4 * s, 4 * s, 0)) << "\n"
        "up = [0.0, 0.0, 1.0]\nfov = 40.0\nnear = 1.0\n"
        "far = " << std::ceil(std::sqrt(2.0) * (extent + 5 * s) + 4 * s) << "\n\n"

@@ -41,7 +41,7 @@ void SceneDescent::render_band(const BandLayout& layout, int band, FrameBufferPo
   BandPatches drawer(screen_, layout, band, port, stats, hooks);
   band_ = &drawer;
   handed_ = 0;
-  visit(tree_.root, WorldPlacement{}, 0, stats);
+  visit(tree_.root, WorldPlacement{}, 0, 0, stats);
   band_ = nullptr;
 }
 
@@ -75,7 +75,8 @@ SceneDescent::Footprint SceneDescent::footprint(const Bound& bound, const WorldP
   return f;
 }
 
-void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level, RenderStats& stats) {
+void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level, std::uint64_t path,
+                         RenderStats& stats) {
   ++stats.hierarchy.visited;
   const Model& model = tree_.models[m];
   if (model.bound.empty()) return;  // nothing to draw
@@ -92,15 +93,17 @@ void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level
     return;
   }
   touched_.touch_model(m);
+  touched_.touch_node(path);
   if (model.object) {
     ++stats.hierarchy.opened;
     for (std::uint32_t k = 0; k < model.object->patches.size(); ++k) hand(m, k, where, stats);
     return;
   }
   if (level >= kMaxNesting) return;  // finish_tree refuses deeper trees
-  for (const Instance& i : model.instances) {
+  for (std::size_t k = 0; k < model.instances.size(); ++k) {
+    const Instance& i = model.instances[k];
     if (!i.identity && !where.identity) stats.subdivision.ops += kComposeOps;
-    visit(i.model, place(where, i), level + 1, stats);
+    visit(i.model, place(where, i), level + 1, child_path(path, k), stats);
   }
 }
 

@@ -43,7 +43,7 @@ class SceneDescent {
     bool coarse = false;  // projects under the coarse size
   };
   Footprint footprint(const Bound& bound, const WorldPlacement& where, RenderStats& stats) const;
-  void visit(std::uint32_t model, const WorldPlacement& where, int level, RenderStats& stats);
+  void visit(std::uint32_t model, const WorldPlacement& where, int level, std::uint64_t path, RenderStats& stats);
   void hand(std::uint32_t model, std::uint32_t patch, const WorldPlacement& where, RenderStats& stats);
 
   const Scene& scene_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <type_traits>
 
 namespace fb76 {
 
@@ -25,16 +26,19 @@ WorkingSet WorkingSetRecorder::result() const {
     if (model_seen_[m]) w.models.push_back(m), w.bytes += model_bytes(tree_.models[m]);
   for (std::uint32_t p = 0; p < patch_seen_.size(); ++p)
     if (patch_seen_[p]) w.patches.push_back(p), w.bytes += kPatchBytes;
+  w.nodes = nodes_;
+  std::sort(w.nodes.begin(), w.nodes.end());
+  w.nodes.erase(std::unique(w.nodes.begin(), w.nodes.end()), w.nodes.end());
   return w;
 }
 
 SharedCounts shared_with(const WorkingSet& now, const WorkingSet& before) {
-  const auto common = [](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
-    std::vector<std::uint32_t> both;
+  const auto common = [](const auto& a, const auto& b) {
+    std::vector<typename std::decay_t<decltype(a)>::value_type> both;
     std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
     return static_cast<std::uint64_t>(both.size());
   };
-  return {common(now.models, before.models), common(now.patches, before.patches)};
+  return {common(now.models, before.models), common(now.patches, before.patches), common(now.nodes, before.nodes)};
 }
 
 }  // namespace fb76

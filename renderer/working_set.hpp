@@ -21,7 +21,10 @@ std::uint64_t model_bytes(const Model& model);
 struct WorkingSet {
   std::vector<std::uint32_t> models;   // indices into SceneTree::models, ascending
   std::vector<std::uint32_t> patches;  // numbered as Model::first_patch numbers them, ascending
-  std::uint64_t bytes = 0;
+  std::uint64_t bytes = 0;             // of the models and patches
+  // The instances opened, each named by its path from the root (a hash of the instance
+  // numbers along it), ascending: what a scene of unshared models would have to hold.
+  std::vector<std::uint64_t> nodes;
 };
 
 // Marks what one picture's descent touches, across its bands.
@@ -30,16 +33,23 @@ class WorkingSetRecorder {
   explicit WorkingSetRecorder(const SceneTree& tree);
   void touch_model(std::uint32_t model);
   void touch_patch(std::uint32_t model, std::uint32_t patch);
+  void touch_node(std::uint64_t path) { nodes_.push_back(path); }
   WorkingSet result() const;
 
  private:
   const SceneTree& tree_;
   std::vector<char> model_seen_, patch_seen_;
+  std::vector<std::uint64_t> nodes_;
 };
+
+// The path of an instance: its parent's and its number in the parent's list.
+inline std::uint64_t child_path(std::uint64_t parent, std::size_t instance) {
+  return (parent ^ (instance + 1)) * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
+}
 
 // How many of `now`'s models and patches `before` held too.
 struct SharedCounts {
-  std::uint64_t models = 0, patches = 0;
+  std::uint64_t models = 0, patches = 0, nodes = 0;
 };
 SharedCounts shared_with(const WorkingSet& now, const WorkingSet& before);
 

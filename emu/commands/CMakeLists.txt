@@ -16,6 +16,7 @@ add_library(fb76_commands
   fidelity_report.cpp
   figures_command.cpp
   generate_command.cpp
+  hierarchy_study_command.cpp
   line_fit.cpp
   patch_file_text.cpp
   picture_strip.cpp

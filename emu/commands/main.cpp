@@ -15,6 +15,7 @@
 #include "emu/commands/fidelity_command.hpp"
 #include "emu/commands/figures_command.hpp"
 #include "emu/commands/generate_command.hpp"
+#include "emu/commands/hierarchy_study_command.hpp"
 #include "emu/commands/render_command.hpp"
 #ifdef FB76_HAVE_VIEWER
 #include "emu/commands/view_command.hpp"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   fb76::add_fidelity_command(app);
   fb76::add_accuracy_command(app);
   fb76::add_depth_study_command(app);
+  fb76::add_hierarchy_study_command(app);
 #ifdef FB76_HAVE_VIEWER
   fb76::add_view_command(app);
 #endif

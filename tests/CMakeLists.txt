@@ -43,6 +43,7 @@ add_executable(fb76_tests
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/scene_reader_test.cpp
+  renderer/scene_tree_test.cpp
   renderer/subdivision_test.cpp
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp

@@ -64,7 +64,7 @@ TEST_F(SceneErrors, UnknownKeysNameTheLineAndTheValidKeys) {
             "5: unknown key 'colour' in [[object]] number 1: expected one of exponent, glossiness, "
             "patches, reflectivity, rotate, scale, shade, texture, translate");
   EXPECT_EQ(error_of(camera + object + "[lights]\n"),
-            "5: unknown key 'lights' in the scene: expected one of camera, environment, light, object, render");
+            "5: unknown key 'lights' in the scene: expected one of camera, environment, instance, light, models, object, render");
 }
 
 TEST_F(SceneErrors, WrongTypesAndRangesNameTheLine) {
@@ -84,7 +84,7 @@ TEST_F(SceneErrors, WrongTypesAndRangesNameTheLine) {
 
 TEST_F(SceneErrors, StructuralErrors) {
   EXPECT_EQ(error_of(object), "1: missing table [camera]");
-  EXPECT_EQ(error_of(camera), "1: no [[object]]: a scene needs at least one object");
+  EXPECT_EQ(error_of(camera), "1: no [[object]] or [[instance]]: a scene needs at least one object");
   EXPECT_EQ(error_of(camera + "[[object]]\nshade = 0.5\n"), "3: [[object]] number 1 needs 'patches', the patch file");
   EXPECT_EQ(error_of(camera + "eye = [1, 2, 3]\n"), "3: Error while parsing key-value pair: cannot redefine existing array 'eye'");
 }

@@ -30,6 +30,10 @@ std::vector<std::string> job_warnings(const RenderStats& s, const DepthRange& de
     w.push_back("the subdivision reached its work bound (" + std::to_string(kVisitsPerPixel) +
                 " pieces a pixel; docs/memory-and-bands.md): " + count(s.subdivision.bounded, "piece was", "pieces were") +
                 " dropped, so the picture may have holes; a control point very far from the others causes this");
+  if (s.hierarchy.bounded > 0)
+    w.push_back("the scene tree's descent reached its work bound (nodes and patches per band; docs/hierarchy.md): " +
+                count(s.hierarchy.bounded, "node was", "nodes were") +
+                " left unvisited, so the picture lacks them; a tree that instances many copies in one place causes this");
   if (s.subdivision.capped > 0)
     w.push_back(count(s.subdivision.capped, "piece", "pieces") +
                 " could not be brought under a pixel in " + std::to_string(kMaxLevel) + " halvings and were dropped (a patch far larger on screen "

@@ -16,6 +16,7 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
     line("tree nodes pruned", s.hierarchy.pruned);
     line("tree nodes drawn coarse", s.hierarchy.coarse);
     line("objects opened", s.hierarchy.opened);
+    if (s.hierarchy.bounded) line("tree nodes at the bound", s.hierarchy.bounded);
   }
   line("patches subdivided", s.patches);
   line("patches culled by band", s.patches_culled);

@@ -18,6 +18,7 @@ struct HierarchyCounts {
   std::uint64_t pruned = 0;   // of them, dropped with their subtree: the bound misses the view or band
   std::uint64_t coarse = 0;   // of them, drawn as one patch: the bound projects under the coarse size
   std::uint64_t opened = 0;   // patch-model instances whose patches went to the subdivision
+  std::uint64_t bounded = 0;  // nodes left unvisited at the work bound (DescentOptions::max_work_per_band)
 };
 
 struct RenderStats {

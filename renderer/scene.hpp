@@ -3,6 +3,7 @@
 // instances of them (renderer/scene_tree.hpp).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -41,6 +42,9 @@ struct DescentOptions {
   bool prune = true;  // skip a node whose bound misses the view volume or the band
   bool lod = true;    // draw a node whose bound projects under coarse_pixels as one patch
   Real coarse_pixels = 1;
+  // Nodes visited and patches placed in one band at most: a tree of a few lines can stand for
+  // 4^32 objects, so the descent is bounded like the subdivision (renderer/work_bound.hpp).
+  std::uint64_t max_work_per_band = std::uint64_t{1} << 20;
 };
 
 struct Scene {

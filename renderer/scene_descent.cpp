@@ -12,6 +12,18 @@ namespace {
 DepthRange tree_depth_range(const Scene& scene, int width, int height) {
   const ScreenProjection projection(scene.camera, width, height);
   if (scene.near && scene.far) return choose_depth_range(scene, projection, [](const PatchVisit&) {});
+  const SceneTree& tree = *scene.tree;
+  if (expanded_size(tree).patches > kExactDepthPatches) {
+    // The root's bound as a net of its 8 corners: it holds every control point.
+    const Model& root = tree.models[tree.root];
+    if (root.bound.empty()) return choose_depth_range(scene, projection, [](const PatchVisit&) {});
+    BezierPatch corners;
+    for (int k = 0; k < 16; ++k)
+      corners.p[k] = Vec3(k & 1 ? root.bound.hi.x : root.bound.lo.x, k & 2 ? root.bound.hi.y : root.bound.lo.y,
+                          k & 4 ? root.bound.hi.z : root.bound.lo.z);
+    const SceneObject& named = *tree.models[root.representative.model].object;
+    return choose_depth_range(scene, projection, [&](const PatchVisit& visit) { visit(named, corners); });
+  }
   return choose_depth_range(scene, projection,
                             [&scene](const PatchVisit& visit) { for_each_placed_patch(*scene.tree, visit); });
 }
@@ -41,6 +53,7 @@ void SceneDescent::render_band(const BandLayout& layout, int band, FrameBufferPo
   BandPatches drawer(screen_, layout, band, port, stats, hooks);
   band_ = &drawer;
   handed_ = 0;
+  work_ = 0;
   visit(tree_.root, WorldPlacement{}, 0, 0, stats);
   band_ = nullptr;
 }
@@ -77,6 +90,11 @@ SceneDescent::Footprint SceneDescent::footprint(const Bound& bound, const WorldP
 
 void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level, std::uint64_t path,
                          RenderStats& stats) {
+  if (work_ >= scene_.descent.max_work_per_band) {
+    ++stats.hierarchy.bounded;
+    return;
+  }
+  ++work_;
   ++stats.hierarchy.visited;
   const Model& model = tree_.models[m];
   if (model.bound.empty()) return;  // nothing to draw
@@ -96,7 +114,7 @@ void SceneDescent::visit(std::uint32_t m, const WorldPlacement& where, int level
   touched_.touch_node(path);
   if (model.object) {
     ++stats.hierarchy.opened;
-    for (std::uint32_t k = 0; k < model.object->patches.size(); ++k) hand(m, k, where, stats);
+    for (std::uint32_t k = 0; k < model.object->patches.size(); ++k, ++work_) hand(m, k, where, stats);
     return;
   }
   if (level >= kMaxNesting) return;  // finish_tree refuses deeper trees

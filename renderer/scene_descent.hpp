@@ -20,10 +20,14 @@
 
 namespace fb76 {
 
+inline constexpr std::uint64_t kExactDepthPatches = std::uint64_t{1} << 22;
+
 class SceneDescent {
  public:
   // The scene must have a tree. The depth range is the flat scene's (every placed control
-  // point), unless the scene gives both near and far: then no walk over the tree is needed.
+  // point), unless the scene gives both near and far: then no walk over the tree is needed; or
+  // unless the tree stands for more than kExactDepthPatches patches: then it is the range of the
+  // root's bound (conservative, and LOD off is then no longer the flat loop's bit for bit).
   SceneDescent(const Scene& scene, int width, int height);
 
   const DepthRange& depth_range() const { return screen_.depth_range; }
@@ -51,6 +55,7 @@ class SceneDescent {
   ScreenScene screen_;            // projection and depth; no patches: each is drawn as it is made
   BandPatches* band_ = nullptr;   // the band being drawn
   std::size_t handed_ = 0;        // patches handed to it so far (their number for the hooks)
+  std::uint64_t work_ = 0;        // nodes visited and patches placed in the band so far
   Real band_top_ = 0, band_bottom_ = 0;
   WorkingSetRecorder touched_;
 };

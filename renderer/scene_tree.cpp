@@ -174,10 +174,12 @@ TreeSize expanded_size(const SceneTree& tree) {
       s.objects = 1;
       s.patches = model.object->patches.size();
     }
+    // Saturating: a few lines of a file can stand for 4^32 objects.
+    const auto add = [](std::uint64_t& a, std::uint64_t b) { a = b > kSizeCap - a ? kSizeCap : a + b; };
     for (const Instance& i : model.instances) {
-      s.objects += size[i.model].objects;
-      s.patches += size[i.model].patches;
-      s.nodes += size[i.model].nodes;
+      add(s.objects, size[i.model].objects);
+      add(s.patches, size[i.model].patches);
+      add(s.nodes, size[i.model].nodes);
     }
   }
   return size[tree.root];

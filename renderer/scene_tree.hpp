@@ -90,7 +90,8 @@ using PlacedPatchSink = std::function<void(const SceneObject& object, const Bezi
 void for_each_placed_patch(const SceneTree& tree, const PlacedPatchSink& sink);
 
 // The instances the tree reaches, counted with their multiplicity (a model instanced twice
-// counts its subtree twice): patch-model instances (objects) and placed patches.
+// counts its subtree twice): patch-model instances (objects) and placed patches; at most kSizeCap.
+inline constexpr std::uint64_t kSizeCap = std::uint64_t{1} << 62;
 struct TreeSize {
   std::uint64_t objects = 0, patches = 0, nodes = 0;
 };

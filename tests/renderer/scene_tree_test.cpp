@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <string>
@@ -222,6 +223,29 @@ TEST_F(SceneTrees, PruningNeverRemovesAVisiblePixelAndLodOffIsTheFlatLoop) {
     expect_same_picture(pruning, render(flattened(s), layout), what + ", the flat loop");
   }
   EXPECT_GT(pruned, 0u);  // the cameras did test pruning
+}
+
+// Thirty levels of four copies in one place: 4^30 buildings from a few lines. The descent stops
+// at its work bound (here made small), says so, and does not hang; the depth range comes from
+// the root's bound, not from a walk over 10^18 patches.
+TEST_F(SceneTrees, ATreeOfExponentialSizeStopsAtTheWorkBound) {
+  std::string text = camera + building;
+  for (int k = 0; k < 30; ++k) {
+    const std::string child = k + 1 < 30 ? "m" + std::to_string(k + 1) : std::string("building");
+    text += "[models.m" + std::to_string(k) + "]\ninstances = [ { model = \"" + child + "\" }, { model = \"" + child +
+            "\" }, { model = \"" + child + "\" }, { model = \"" + child + "\" } ]\n";
+  }
+  // Small (2.5 pixels across, above the coarse size) so that its copies subdivide quickly.
+  Scene s = read(text + "[[instance]]\nmodel = \"m0\"\nscale = 0.02\n");
+  s.near.reset();
+  EXPECT_EQ(expanded_size(*s.tree).objects, std::uint64_t{1} << 60);
+  s.descent.max_work_per_band = 2000;
+  const JobResult job = render(s, BandLayout::utah());
+  EXPECT_GT(job.stats.hierarchy.bounded, 0u);
+  EXPECT_LE(job.stats.hierarchy.visited + job.stats.patches + job.stats.patches_culled, 4u * 2000u + 40u);
+  EXPECT_TRUE(std::any_of(job.warnings.begin(), job.warnings.end(), [](const std::string& w) {
+    return w.find("descent reached its work bound") != std::string::npos;
+  }));
 }
 
 TEST_F(SceneTrees, AMillionInstancesAreReferences) {

@@ -7,6 +7,8 @@ target_link_libraries(fb76_reference PUBLIC fb76_renderer PRIVATE fb76_warnings)
 add_library(fb76_commands
   accuracy_command.cpp
   arithmetic_accuracy.cpp
+  camera_orbit.cpp
+  city_scene.cpp
   console_commands.cpp
   depth_study.cpp
   depth_study_command.cpp
@@ -14,6 +16,7 @@ add_library(fb76_commands
   fidelity_report.cpp
   figures_command.cpp
   generate_command.cpp
+  hierarchy_study_command.cpp
   line_fit.cpp
   patch_file_text.cpp
   picture_strip.cpp

@@ -49,7 +49,8 @@ void clear_band(Machine& machine, RenderStats& stats) {
   }
 }
 
-JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, const JobHooks& hooks) {
+JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, const JobHooks& hooks,
+                  unsigned threads) {
   Machine machine(memory, layout);
   const auto start = std::chrono::steady_clock::now();
   const ScreenScene screen(scene, layout.width(), layout.height());
@@ -62,7 +63,7 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
     device.set_use(BusUse::clear);
     clear_band(machine, job.stats);
     device.set_use(BusUse::render);
-    render_band(screen, layout, band, machine.driver(), job.stats, hooks.render);
+    render_band(screen, layout, band, machine.driver(), job.stats, hooks.render, threads);
     if (hooks.after_band) hooks.after_band(band, memory);
     device.set_use(BusUse::spool);
     spool_band(layout, band, machine, job.film, job.stats);

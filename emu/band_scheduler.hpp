@@ -49,8 +49,10 @@ struct JobHooks {
 };
 
 // The memory must hold layout.memory_words() words (the Utah layout: exactly 256 KiB).
+// `threads` host threads subdivide the patches (render_band): the machine's bus cycles and the
+// picture are the same for any number.
 JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory,
-                  const JobHooks& hooks = {});
+                  const JobHooks& hooks = {}, unsigned threads = 1);
 
 // The planes of one band, cleared through the device: depth to 65535 (farthest), intensity 0.
 void clear_band(Machine& machine, RenderStats& stats);

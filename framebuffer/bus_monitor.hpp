@@ -16,6 +16,8 @@ class BusMonitor {
   // may block (a paused machine) or throw (a stopped one): the write then does not happen, so
   // nothing is ever half-written.
   virtual void before_write(ByteAddress address, std::uint16_t old_word, std::uint16_t new_word) = 0;
+  // Called on the reading thread after each word read of the bus, with the word read.
+  virtual void after_read(ByteAddress /*address*/, std::uint16_t /*word*/) {}
 };
 
 }  // namespace fb76

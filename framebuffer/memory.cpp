@@ -42,7 +42,9 @@ void Memory::count(std::atomic<std::uint64_t>& counter) {
 std::uint16_t Memory::read_word(ByteAddress address) {
   const WordIndex i = checked_index(address);
   count(reads_);
-  return words_[i].load(relaxed);
+  const std::uint16_t word = words_[i].load(relaxed);
+  if (monitor_) monitor_->after_read(address, word);
+  return word;
 }
 
 void Memory::write_word(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) {

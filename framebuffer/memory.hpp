@@ -74,7 +74,7 @@ class Memory {
   MemoryCounters counters() const;
   void reset_counters();
 
-  // Watches the writes from now on (nullptr: none). Set it before the writing thread starts.
+  // Watches the reads and writes from now on (nullptr: none). Set it before the writing thread starts.
   void set_monitor(BusMonitor* monitor) { monitor_ = monitor; }
 
  private:

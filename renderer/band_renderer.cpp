@@ -1,10 +1,12 @@
 #include "renderer/band_renderer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
 #include "renderer/environment.hpp"
+#include "renderer/ordered_work.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/subdivision_in.hpp"
 #include "renderer/texture_footprint.hpp"
@@ -199,37 +201,135 @@ class CatmullStore {
   std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer
 };
 
+// What subdividing one patch in one band made, kept to be stored in patch order.
+struct PatchWork {
+  bool culled = false;
+  std::uint64_t max_visits = 0;
+  SubdivisionCounts counts;
+  Fp11Errors errors;
+  std::vector<Fragment> fragments;
+  std::vector<Leaf> leaves;
+};
+
+// The same work as a subdivision with `max_visits` would make: one that stopped short of its
+// bound, within that bound; one that reached its bound, at the same bound (work_bound.hpp: a
+// subdivision with fewer visits allowed makes a prefix of one with more).
+bool made_as_with(const PatchWork& work, std::uint64_t max_visits) {
+  return work.counts.bounded > 0 ? work.max_visits == max_visits : work.counts.visits <= max_visits;
+}
+
+// The band's patches in scene order: culled when no pixel centre of the band lies within the
+// patch's rows; otherwise subdivided (fragments at pixel centres, or Catmull's leaves) and
+// stored through the port.
+class BandPatches {
+ public:
+  BandPatches(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port, RenderStats& stats,
+              const RenderHooks& hooks)
+      : scene_(scene), y0_(layout.band_first_line(band)), y1_(y0_ + layout.band_lines()),
+        window_{0, layout.width(), y0_, y1_}, clip_(scene.clip()), pool_(visit_pool(scene.width, scene.height)),
+        store_(scene, layout, band, port, stats, hooks), catmull_(scene, layout, band, port, stats), stats_(stats),
+        hooks_(hooks) {}
+
+  // One patch after the other, each stored as it is subdivided.
+  void render() {
+    for (std::size_t index = 0; index < scene_.patches.size(); ++index) {
+      if (culled(index)) {
+        ++stats_.patches_culled;
+        continue;
+      }
+      begin(index);
+      const std::uint64_t visits_before = stats_.subdivision.visits;
+      subdivide(index, allowance(), stats_.subdivision, stats_.arithmetic,
+                [&](const Fragment& f) { store_.store(index, f); },
+                [&](const Leaf& leaf) { catmull_.store(scene_.patches[index], leaf); });
+      stats_.visit_pool_used += pool_drawn(stats_.subdivision.visits - visits_before);
+    }
+  }
+
+  // The patches subdivided on `threads` host threads and stored on this one in scene order: the
+  // same bus cycles, stores and counts as render(). Each is subdivided ahead with the visits
+  // the pool may still have for it (what earlier patches already drew is known only in part);
+  // one whose work would differ under the bound render() gives it is subdivided again here.
+  void render(unsigned threads) {
+    const std::uint64_t pool_used = stats_.visit_pool_used;
+    std::atomic<std::uint64_t> drawn{0};  // by the patches subdivided so far
+    const auto make = [&](std::size_t index, PatchWork& work) {
+      work.culled = culled(index);
+      if (work.culled) return;
+      work.max_visits = visit_allowance(pool_, pool_used + drawn.load());
+      record(index, work);
+      drawn += pool_drawn(work.counts.visits);
+    };
+    const auto use = [&](std::size_t index, PatchWork& work) {
+      if (work.culled) {
+        ++stats_.patches_culled;
+        return;
+      }
+      begin(index);
+      if (!made_as_with(work, allowance())) {
+        work = PatchWork{false, allowance(), {}, {}, {}, {}};
+        record(index, work);
+      }
+      stats_.subdivision += work.counts;
+      stats_.arithmetic += work.errors;
+      for (const Fragment& f : work.fragments) store_.store(index, f);
+      for (const Leaf& leaf : work.leaves) catmull_.store(scene_.patches[index], leaf);
+      stats_.visit_pool_used += pool_drawn(work.counts.visits);
+    };
+    make_in_parallel_use_in_order<PatchWork>(scene_.patches.size(), threads, make, use);
+  }
+
+ private:
+  bool culled(std::size_t index) const {
+    const ScreenPatchEntry& patch = scene_.patches[index];
+    return patch.y_max < y0_ + 0.5 || patch.y_min > y1_ - 0.5;
+  }
+
+  void begin(std::size_t index) {
+    ++stats_.patches;
+    if (hooks_.before_patch) hooks_.before_patch(index);
+  }
+
+  // What the next patch may visit (work_bound.hpp).
+  std::uint64_t allowance() const { return visit_allowance(pool_, stats_.visit_pool_used); }
+
+  void record(std::size_t index, PatchWork& work) const {
+    subdivide(index, work.max_visits, work.counts, work.errors,
+              [&work](const Fragment& f) { work.fragments.push_back(f); },
+              [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
+  }
+
+  void subdivide(std::size_t index, std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors,
+                 const FragmentSink& fragment, const LeafSink& leaf) const {
+    const ScreenPatchEntry& patch = scene_.patches[index];
+    const SurfaceTexture* texture = patch.object->texture.get();
+    if (texture && texture->filter() == FilterKind::catmull) {
+      subdivide_into_leaves_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, leaf);
+    } else {
+      subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, fragment);
+    }
+  }
+
+  const ScreenScene& scene_;
+  int y0_, y1_;
+  PixelWindow window_;
+  DepthClip clip_;
+  std::uint64_t pool_;
+  FragmentStore store_;
+  CatmullStore catmull_;
+  RenderStats& stats_;
+  const RenderHooks& hooks_;
+};
+
 }  // namespace
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
-                 RenderStats& stats, const RenderHooks& hooks) {
-  const int y0 = layout.band_first_line(band), y1 = y0 + layout.band_lines();
-  const PixelWindow window{0, layout.width(), y0, y1};
-  const DepthClip clip = scene.clip();
-  FragmentStore store(scene, layout, band, port, stats, hooks);
-  CatmullStore catmull(scene, layout, band, port, stats);
-
-  const std::uint64_t pool = visit_pool(scene.width, scene.height);
-  for (std::size_t index = 0; index < scene.patches.size(); ++index) {
-    const ScreenPatchEntry& patch = scene.patches[index];
-    // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
-    if (patch.y_max < y0 + 0.5 || patch.y_min > y1 - 0.5) {
-      ++stats.patches_culled;
-      continue;
-    }
-    ++stats.patches;
-    if (hooks.before_patch) hooks.before_patch(index);
-    const std::uint64_t allowance = visit_allowance(pool, stats.visit_pool_used);
-    const std::uint64_t visits_before = stats.subdivision.visits;
-    const SurfaceTexture* texture = patch.object->texture.get();
-    if (texture && texture->filter() == FilterKind::catmull) {
-      subdivide_into_leaves_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision,
-                               stats.arithmetic, [&](const Leaf& leaf) { catmull.store(patch, leaf); });
-    } else {
-      subdivide_in(scene.scene.arith, patch.screen, window, clip, allowance, stats.subdivision, stats.arithmetic,
-                   [&](const Fragment& f) { store.store(index, f); });
-    }
-    stats.visit_pool_used += pool_drawn(stats.subdivision.visits - visits_before);
+                 RenderStats& stats, const RenderHooks& hooks, unsigned threads) {
+  BandPatches patches(scene, layout, band, port, stats, hooks);
+  if (threads > 1) {
+    patches.render(threads);
+  } else {
+    patches.render();
   }
 }
 

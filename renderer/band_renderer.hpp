@@ -32,8 +32,10 @@ struct RenderHooks {
 };
 
 // Assumes the band's planes hold what the caller wants tested against (normally cleared).
-// The layout gives the band's lines; the port reaches the words.
+// The layout gives the band's lines; the port reaches the words. With more than one thread the
+// patches are subdivided in parallel on the host and stored in scene order on the calling
+// thread: the bus cycles, the picture and the counts are those of one thread.
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
-                 RenderStats& stats, const RenderHooks& hooks = {});
+                 RenderStats& stats, const RenderHooks& hooks = {}, unsigned threads = 1);
 
 }  // namespace fb76

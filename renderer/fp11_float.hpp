@@ -27,6 +27,11 @@ struct Fp11Errors {
   std::uint64_t divisions_by_zero = 0;
   std::uint64_t bad_operands = 0;    // a host infinity or NaN converted, a negative square root
   std::uint64_t errors() const { return overflows + divisions_by_zero + bad_operands; }
+  Fp11Errors& operator+=(const Fp11Errors& o) {
+    overflows += o.overflows, underflows += o.underflows, divisions_by_zero += o.divisions_by_zero;
+    bad_operands += o.bad_operands;
+    return *this;
+  }
 };
 Fp11Errors& fp11_errors();  // this thread's
 

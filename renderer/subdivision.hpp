@@ -60,6 +60,13 @@ struct SubdivisionCounts {
   std::uint64_t net_evaluations = 0;   // points of a piece's net evaluated (Newton, leaf middles)
   std::uint64_t newton_iterations = 0; // Newton steps taken towards a pixel centre
   FloatOps ops;                        // what all of it computed
+
+  SubdivisionCounts& operator+=(const SubdivisionCounts& o) {
+    splits += o.splits, leaves += o.leaves, culled += o.culled, capped += o.capped, bounded += o.bounded;
+    newton_failures += o.newton_failures, clipped += o.clipped, visits += o.visits;
+    net_evaluations += o.net_evaluations, newton_iterations += o.newton_iterations, ops += o.ops;
+    return *this;
+  }
 };
 
 // At most this many halvings in each parameter: 2^-32 of a patch brings a plane a million units

@@ -67,10 +67,11 @@ add_dependencies(fb76_tests fb76)
 gtest_discover_tests(fb76_tests DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The tests whose code runs on more than one thread (the render thread under the viewer's run
-# control, the memory read while written). They carry the label `threads`: the ThreadSanitizer
+# control, the memory read while written, the patches subdivided in parallel). They carry the label `threads`: the ThreadSanitizer
 # leg builds and runs only these and the viewer's window tests (./fb76.sh test tsan), since a
 # data race can only show where threads run.
 add_executable(fb76_thread_tests
+  emu/parallel_render_test.cpp
   emu/run_control_test.cpp
   framebuffer/memory_test.cpp)
 target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/messages_to_stderr.hpp"
 #include "emu/commands/render_outputs.hpp"
+#include "emu/commands/threads_option.hpp"
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
 #include "renderer/scene_reader.hpp"
@@ -28,6 +29,7 @@ struct RenderOptions {
   std::string filter;
   std::string arith;  // empty: the scene's ([render] arith, double by default)
   bool stats = false;
+  unsigned threads = host_threads();
 };
 
 void run_render(const RenderOptions& o) {
@@ -49,7 +51,7 @@ void run_render(const RenderOptions& o) {
     hooks.after_band = [&o, &outputs](int band, const Memory& m) {
       if (band == *o.dump_band) outputs.set_dump(m);
     };
-  const JobResult job = run_job(scene, layout, memory, hooks);
+  const JobResult job = run_job(scene, layout, memory, hooks, o.threads);
   for (const std::string& w : job.warnings) std::cerr << "fb76: warning: " << w << '\n';
   // An FP11 overflow is stored as zero: the picture is wrong there, so it is always said.
   if (const Fp11Errors& e = job.stats.arithmetic; e.errors() > 0)
@@ -113,6 +115,7 @@ void add_render_command(CLI::App& app) {
                   std::string("Arithmetic of the subdivision (default: the scene's, else double): ") + kArithmeticNames)
       ->check(CLI::IsMember({"double", "float", "fp11", "fp11-chop"}));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
+  add_threads_option(*cmd, options->threads);
   cmd->callback([options] { run_render(*options); });
 }
 

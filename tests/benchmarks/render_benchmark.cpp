@@ -67,6 +67,29 @@ void TexturedTeapot(benchmark::State& state, FilterKind kind) {
 void TexturedTeapotPyramid(benchmark::State& state) { TexturedTeapot(state, FilterKind::pyramid); }
 void TexturedTeapotPoint(benchmark::State& state) { TexturedTeapot(state, FilterKind::point); }
 
+// The whole job of a scene's picture through the Utah layout (docs/benchmarks.md's table), on
+// the argument's number of host threads (wall time: the CPU time of one thread would miss the
+// others').
+void Picture(benchmark::State& state, const char* name) {
+  const Scene scene = scene_named(name);
+  const auto threads = static_cast<unsigned>(state.range(0));
+  Memory memory;
+  std::uint64_t fragments = 0;
+  for (auto _ : state) {
+    const JobResult job = run_job(scene, BandLayout::utah(), memory, {}, threads);
+    fragments += job.stats.fragments;
+  }
+  report(state, fragments);
+}
+
+BENCHMARK_CAPTURE(Picture, teapot, "teapot.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig2, "fig2-grid.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig3, "fig3-sketch.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig4, "fig4-photo.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig5, "fig5-anamorphic.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig6, "fig6-fourier.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, fig10, "fig10-glazed.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Picture, closeup, "closeup-body.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotUtahBands)->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotSingleBand)->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotSubdivisionOnly)->Unit(benchmark::kMillisecond);

@@ -158,18 +158,24 @@ struct NetPoint {
 // Two bases, then for each of the 16 points three weights and three sums of four coordinates.
 constexpr FloatOps kNetEvaluateOps = 2 * ops::kCubicBasis + 16 * FloatOps{.add = 12, .mul = 15};
 
-NetPoint evaluate(const ScreenPatch& n, Real s, Real t) {
-  const CubicBasis bs(s), bt(t);
-  NetPoint r{Vec4(0), Vec4(0), Vec4(0)};
-  for (int i = 0; i < 4; ++i) {
+// The point, and apart from it its derivatives, which Newton needs only where it goes on; each
+// summed in the same order as ever, so the numbers are the same. The operations counted stay
+// kNetEvaluateOps an evaluation: the 1976 program's, not the host's.
+Vec4 point_of(const ScreenPatch& n, const CubicBasis& bs, const CubicBasis& bt) {
+  Vec4 q(0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) q += (bs.b[i] * bt.b[j]) * at(n, i, j);
+  return q;
+}
+
+void derivatives_of(const ScreenPatch& n, const CubicBasis& bs, const CubicBasis& bt, Vec4& qs, Vec4& qt) {
+  qs = qt = Vec4(0);
+  for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       const Vec4& q = at(n, i, j);
-      r.q += (bs.b[i] * bt.b[j]) * q;
-      r.qs += (bs.db[i] * bt.b[j]) * q;
-      r.qt += (bs.b[i] * bt.db[j]) * q;
+      qs += (bs.db[i] * bt.b[j]) * q;
+      qt += (bs.b[i] * bt.db[j]) * q;
     }
-  }
-  return r;
 }
 
 enum class Solve { inside, outside, failed };
@@ -229,7 +235,8 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
   Real residual = std::numeric_limits<Real>::max(), depth = 0;
   for (int step = 0; step < kNewtonSteps; ++step) {
     at = next;
-    const NetPoint p = evaluate(n, at.x, at.y);
+    const CubicBasis bs(at.x), bt(at.y);
+    NetPoint p{point_of(n, bs, bt), Vec4(0), Vec4(0)};
     ++counts.newton_iterations, ++counts.net_evaluations;
     counts.ops += kNetEvaluateOps + ops::compares(1);
     if (!(p.q.w > 0)) return Solve::failed;
@@ -240,6 +247,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     residual = std::max(abs(f.x), abs(f.y));
     depth = p.q.z;
     if (residual < kConverged) break;
+    derivatives_of(n, bs, bt, p.qs, p.qt);
     // d(X/W) = (dX - (X/W) dW) / W
     ds = Vec2((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
@@ -443,7 +451,8 @@ class Subdivider {
   }
 
   void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {
-    const NetPoint middle = evaluate(piece.net, 0.5, 0.5);
+    const CubicBasis half(0.5);
+    const NetPoint middle{point_of(piece.net, half, half), Vec4(0), Vec4(0)};
     ++counts_.net_evaluations;
     counts_.ops += kEmitLeafOps;
     if (!(middle.q.w > 0)) return;

@@ -15,16 +15,10 @@ Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap
     throw std::invalid_argument("texture: the texels do not match the size");
 }
 
-namespace {
-int wrapped(int i, int n, WrapMode wrap) {
+int Texture::wrapped(int i, int n, WrapMode wrap) {
   if (wrap == WrapMode::clamp) return std::clamp(i, 0, n - 1);
   i %= n;
   return i < 0 ? i + n : i;
-}
-}  // namespace
-
-float Texture::texel(int i, int j) const {
-  return texels_[static_cast<std::size_t>(wrapped(j, height_, wrap_t_)) * width_ + wrapped(i, width_, wrap_s_)];
 }
 
 Real Texture::bilinear(Real s, Real t) const {

@@ -28,13 +28,20 @@ class Texture {
   const std::vector<float>& texels() const { return texels_; }
 
   // The texel at integer coordinates, wrapped or clamped as the texture says.
-  float texel(int i, int j) const;
+  float texel(int i, int j) const { return row(j)[column(i)]; }
+  // The same in two steps, for sums that walk along a row: the row's texels, then a column.
+  const float* row(int j) const {
+    return texels_.data() + static_cast<std::size_t>(j >= 0 && j < height_ ? j : wrapped(j, height_, wrap_t_)) * width_;
+  }
+  int column(int i) const { return i >= 0 && i < width_ ? i : wrapped(i, width_, wrap_s_); }
   // Bilinear reconstruction at texel-space position (s, t) = (u W, v H).
   Real bilinear(Real s, Real t) const;
   // Its arithmetic: the offsets to texel centres, the clamps, the fractions, three blends.
   static constexpr FloatOps kBilinearOps{.add = 13, .mul = 6};
 
  private:
+  static int wrapped(int i, int n, WrapMode wrap);
+
   int width_, height_;
   std::vector<float> texels_;
   WrapMode wrap_s_, wrap_t_;

@@ -78,6 +78,32 @@ Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k,
   return sum / weights;
 }
 
+struct ColumnRange {
+  int first, last;
+};
+
+// The columns i of a row (dt = its centre's offset from the footprint's, in texels) whose
+// centres can map within the kernel's square |x|, |y| <= radius on screen, where x and y are
+// linear in ds = i + 1/2 - cs. Widened by a column each way: beyond it, x or y exceeds the radius
+// by at least a column's change of it, far more than its rounding (a coefficient under 1e-9 a
+// column does not narrow the range at all).
+ColumnRange columns_under_kernel(Real cs, Real dt, Real i00, Real i01, Real i10, Real i11, Real radius) {
+  constexpr Real kLimit = 1e9;  // far beyond any lattice (kMaxTaps points), and an int
+  Real lo = -kLimit, hi = kLimit;  // of ds
+  const auto narrow = [&](Real slope, Real offset) {
+    if (!(std::abs(slope) > 1e-9)) return;
+    Real a = (-radius - offset) / slope, b = (radius - offset) / slope;
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a), hi = std::min(hi, b);
+  };
+  narrow(i00, i01 * dt);
+  narrow(i10, i11 * dt);
+  if (!(lo <= hi)) return {1, 0};
+  const Real first = std::clamp(std::floor(lo + cs - Real(0.5)) - 1, -kLimit, kLimit);
+  const Real last = std::clamp(std::ceil(hi + cs - Real(0.5)) + 1, -kLimit, kLimit);
+  return {static_cast<int>(first), static_cast<int>(last)};
+}
+
 // The texels whose centres fall under the kernel mapped into the texture, each weighted by the
 // kernel at its centre's preimage on screen.
 Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
@@ -98,17 +124,24 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   while (lattice(stride) > kMaxTaps) ++stride;
   if (stride > 1) ++stats.strided;
   Real sum = 0, weights = 0;
-  std::uint64_t taps = 0, weighted = 0;
-  for (int j = j0; j <= j1; j += stride)
-    for (int i = i0; i <= i1; i += stride) {
-      const Real ds = i + Real(0.5) - m.cs, dt = j + Real(0.5) - m.ct;
+  const std::uint64_t taps = lattice(stride);
+  std::uint64_t weighted = 0;
+  for (int j = j0; j <= j1; j += stride) {
+    const Real dt = j + Real(0.5) - m.ct;
+    const float* row = t.row(j);
+    // Only the lattice points of the row where the weight may be positive are weighed (the
+    // others add nothing), in the same order: the same sum.
+    const ColumnRange columns = columns_under_kernel(m.cs, dt, i00, i01, i10, i11, k.radius);
+    const int first = std::max(i0, columns.first), last = std::min(i1, columns.last);
+    for (int i = i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0); i <= last; i += stride) {
+      const Real ds = i + Real(0.5) - m.cs;
       const Real w = k.weight(i00 * ds + i01 * dt, i10 * ds + i11 * dt);
-      ++taps;
       if (w <= 0) continue;
-      sum += w * t.texel(i, j);
+      sum += w * row[t.column(i)];
       weights += w;
       ++weighted;
     }
+  }
   stats.weighted += weighted;
   stats.ops += taps * (kLatticeTexelOps + ops::compares(k.pyramid ? 1 : 0)) + weighted * kWeightedOps + kNormalizeOps;
   stats.taps += taps;

@@ -29,8 +29,9 @@ Real Texture::bilinear(Real s, Real t) const {
   const Real limit = 1e9;
   const int i = static_cast<int>(std::clamp(fx, -limit, limit)), j = static_cast<int>(std::clamp(fy, -limit, limit));
   const Real ax = x - fx, ay = y - fy;
-  return (1 - ay) * ((1 - ax) * texel(i, j) + ax * texel(i + 1, j)) +
-         ay * ((1 - ax) * texel(i, j + 1) + ax * texel(i + 1, j + 1));
+  const float *row0 = row(j), *row1 = row(j + 1);
+  const int c0 = column(i), c1 = column(i + 1);
+  return (1 - ay) * ((1 - ax) * row0[c0] + ax * row0[c1]) + ay * ((1 - ax) * row1[c0] + ax * row1[c1]);
 }
 
 }  // namespace fb76

@@ -1,9 +1,11 @@
 #include "emu/commands/fidelity_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -34,6 +36,8 @@ struct FidelityOptions {
 };
 
 constexpr const char* kPlotFile = "fidelity-area.png";
+constexpr const char* kHostPlotFile = "host-time-area.png";
+constexpr int kHostRuns = 3;  // the fastest of these is plotted: the least disturbed by other load (1 with --quick)
 // The teapot's size in the frame, against the scene file's: from a small object to one whose
 // spout and handle nearly touch the picture's sides.
 constexpr double kSmallest = 0.2, kLargest = 1.6;
@@ -152,6 +156,33 @@ std::vector<SizedJob> time_sizes(const std::filesystem::path& scenes, int n) {
   return sizes;
 }
 
+// Today's host time of one picture on one thread (docs/benchmarks.md): the fastest of `runs`.
+double host_milliseconds(const Scene& scene, int runs) {
+  double best = std::numeric_limits<double>::max();
+  for (int run = 0; run < runs; ++run) {
+    Memory memory;
+    best = std::min(best, run_job(scene, BandLayout::utah(), memory, {}, 1).stats.wall_seconds * 1000);
+  }
+  return best;
+}
+
+// The host's time against the covered pixels at the same sizes: it grows with the area too.
+void write_host_plot(const std::vector<SizedJob>& sizes, const std::vector<double>& milliseconds,
+                     const FidelityOptions& o) {
+  ScatterPlot plot;
+  plot.title = "The plain teapot at " + std::to_string(sizes.size()) + " sizes: host time on one thread against area";
+  double most_pixels = 0, most_ms = 0;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    plot.points.push_back({static_cast<double>(sizes[k].job.covered) / 1e3, milliseconds[k]});
+    most_pixels = std::max(most_pixels, plot.points.back().x);
+    most_ms = std::max(most_ms, plot.points.back().y);
+  }
+  plot.x = axis_to(1.04 * most_pixels, "covered pixels (thousands)");
+  plot.y = axis_to(1.04 * most_ms, "host time (ms, the fastest run)");
+  plot.font = o.font;
+  write_scatter_plot(plot, std::filesystem::path(o.out) / kHostPlotFile);
+}
+
 void write_area_plot(const std::vector<SizedJob>& sizes, const LineFit& fit, const FidelityOptions& o) {
   ScatterPlot plot;
   plot.title = "The plain teapot at " + std::to_string(sizes.size()) + " sizes: emulated 1976 time against area";
@@ -222,11 +253,19 @@ void run_fidelity(FidelityOptions o) {
   m.sizes = time_sizes(scenes, o.sizes);
   m.fit = fit_time_to_area(m.sizes);
   write_area_plot(m.sizes, m.fit, o);
+  std::vector<double> host_ms;
+  for (const SizedJob& size : m.sizes) {
+    Scene scene = load(scenes / "teapot.toml");
+    scene.camera.fov_degrees = static_cast<Real>(size.fov_degrees);
+    host_ms.push_back(host_milliseconds(scene, o.quick ? 1 : kHostRuns));
+  }
+  write_host_plot(m.sizes, host_ms, o);
   std::ostringstream report;
   print_report(report, m, o);
   std::cout << report.str();
   if (!o.markdown.empty()) write_markdown(report.str(), o.markdown);
-  std::cerr << "fb76: wrote " << (std::filesystem::path(o.out) / kPlotFile).string()
+  std::cerr << "fb76: wrote " << (std::filesystem::path(o.out) / kPlotFile).string() << ", "
+            << (std::filesystem::path(o.out) / kHostPlotFile).string()
             << (o.markdown.empty() ? "" : " and " + o.markdown) << '\n';
 }
 

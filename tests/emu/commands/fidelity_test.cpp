@@ -248,6 +248,9 @@ TEST(FidelityCli, QuickRunWritesThePlotAndTheTables) {
   const Picture png = read_png(dir / "fidelity-area.png");
   EXPECT_EQ(png.width, 800);
   EXPECT_EQ(png.height, 560);
+  const Picture host = read_png(dir / "host-time-area.png");
+  EXPECT_EQ(host.width, 800);
+  EXPECT_EQ(host.height, 560);
   std::ifstream in(dir / "t.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const char* text : {"| teapot | neither |", "| fig2 | texture |", "| fig8 | reflection |",

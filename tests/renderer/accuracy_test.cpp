@@ -15,6 +15,11 @@
 namespace fb76 {
 namespace {
 
+// Measured on 2026-12-14: depth 0.500 codes at most, facing and grazing alike; normals
+// 1.7e-6 degrees at most.
+constexpr double kMaxDepthCodes = 1.0;
+constexpr double kMaxNormalDegrees = 1e-5;
+
 struct PixelRecord {
   bool written = false;
   StoredFragment last{};
@@ -104,15 +109,18 @@ TEST_F(TeapotAccuracy, DepthAndNormalsMatchTheTrueSurface) {
       const bool facing = ref->cos_facing > cos75;
       (facing ? depth_facing : depth_grazing).add(depth_error);
       (facing ? normal_facing : normal_grazing).add(angle);
+      // The bounds are what is measured (docs/accuracy.md), with room for a factor of two in
+      // depth and six in the normal, so that a regression of ten times fails: the depth word's
+      // rounding is half a code, and the surface's own error adds almost nothing to it.
       if (facing) {
-        EXPECT_LE(depth_error, 4) << "pixel (" << x << ", " << y << ")";
-        EXPECT_LE(angle, 0.5) << "pixel (" << x << ", " << y << ")";
+        EXPECT_LE(depth_error, kMaxDepthCodes) << "pixel (" << x << ", " << y << ")";
+        EXPECT_LE(angle, kMaxNormalDegrees) << "pixel (" << x << ", " << y << ")";
       } else {
-        EXPECT_LE(depth_error, 32) << "pixel (" << x << ", " << y << ") ours patch " << rec.last.patch
+        EXPECT_LE(depth_error, kMaxDepthCodes) << "pixel (" << x << ", " << y << ") ours patch " << rec.last.patch
                                    << " u " << rec.last.u << " v " << rec.last.v << " z " << rec.last.eye_depth
                                    << " ref patch " << ref->patch << " u " << ref->u << " v " << ref->v
                                    << " z " << ref->eye_depth;
-        EXPECT_LE(angle, 2.0) << "pixel (" << x << ", " << y << ")";
+        EXPECT_LE(angle, kMaxNormalDegrees) << "pixel (" << x << ", " << y << ")";
       }
     }
   std::printf("[ figures  ] depth error in LSB: facing (<75 deg) n=%d max %.3f mean %.3f; "

@@ -51,7 +51,8 @@ void clear_band(Machine& machine, RenderStats& stats) {
   }
 }
 
-JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, const JobHooks& hooks) {
+JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, const JobHooks& hooks,
+                  unsigned threads) {
   Machine machine(memory, layout);
   const auto start = std::chrono::steady_clock::now();
   // A flat scene is mapped to the screen once; a scene tree is descended band by band.
@@ -69,8 +70,9 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
     device.set_use(BusUse::clear);
     clear_band(machine, job.stats);
     device.set_use(BusUse::render);
+    // A scene tree's descent draws each patch as it reaches it, on this thread alone.
     if (descent) descent->render_band(layout, band, machine.driver(), job.stats, hooks.render);
-    else render_band(*flat, layout, band, machine.driver(), job.stats, hooks.render);
+    else render_band(*flat, layout, band, machine.driver(), job.stats, hooks.render, threads);
     if (hooks.after_band) hooks.after_band(band, memory);
     device.set_use(BusUse::spool);
     spool_band(layout, band, machine, job.film, job.stats);

@@ -1,11 +1,13 @@
 #include "renderer/band_renderer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <vector>
 
 #include "renderer/environment.hpp"
+#include "renderer/ordered_work.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/shading_in.hpp"
 #include "renderer/subdivision_in.hpp"
@@ -201,6 +203,23 @@ class CatmullStore {
   std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer
 };
 
+// What subdividing one patch in one band made, kept to be stored in patch order.
+struct PatchWork {
+  bool culled = false;
+  std::uint64_t max_visits = 0;
+  SubdivisionCounts counts;
+  Fp11Errors errors;
+  std::vector<Fragment> fragments;
+  std::vector<Leaf> leaves;
+};
+
+// The same work as a subdivision with `max_visits` would make: one that stopped short of its
+// bound, within that bound; one that reached its bound, at the same bound (work_bound.hpp: a
+// subdivision with fewer visits allowed makes a prefix of one with more).
+bool made_as_with(const PatchWork& work, std::uint64_t max_visits) {
+  return work.counts.bounded > 0 ? work.max_visits == max_visits : work.counts.visits <= max_visits;
+}
+
 }  // namespace
 
 struct BandPatches::Stores {
@@ -218,31 +237,100 @@ BandPatches::BandPatches(const ScreenScene& scene, const BandLayout& layout, int
 
 BandPatches::~BandPatches() = default;
 
+bool BandPatches::culled(const ScreenPatchEntry& patch) const {
+  // No pixel centre of the band lies within the patch's rows.
+  return patch.y_max < y0_ + 0.5 || patch.y_min > y1_ - 0.5;
+}
+
+void BandPatches::begin(std::size_t index) {
+  ++stats_.patches;
+  if (hooks_.before_patch) hooks_.before_patch(index);
+}
+
+std::uint64_t BandPatches::allowance() const { return visit_allowance(pool_, stats_.visit_pool_used); }
+
+void BandPatches::subdivide(const ScreenPatchEntry& patch, std::uint64_t max_visits, SubdivisionCounts& counts,
+                            Fp11Errors& errors, const FragmentSink& fragment, const LeafSink& leaf) const {
+  const SurfaceTexture* texture = patch.object->texture.get();
+  if (texture && texture->filter() == FilterKind::catmull) {
+    subdivide_into_leaves_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, leaf);
+  } else {
+    subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, fragment);
+  }
+}
+
 void BandPatches::draw(std::size_t index, const ScreenPatchEntry& patch) {
-  // Culled before subdividing: no pixel centre of the band lies within the patch's rows.
-  if (patch.y_max < y0_ + 0.5 || patch.y_min > y1_ - 0.5) {
+  if (culled(patch)) {
     ++stats_.patches_culled;
     return;
   }
-  ++stats_.patches;
-  if (hooks_.before_patch) hooks_.before_patch(index);
-  const std::uint64_t allowance = visit_allowance(pool_, stats_.visit_pool_used);
+  begin(index);
   const std::uint64_t visits_before = stats_.subdivision.visits;
-  const SurfaceTexture* texture = patch.object->texture.get();
-  if (texture && texture->filter() == FilterKind::catmull) {
-    subdivide_into_leaves_in(scene_.scene.arith, patch.screen, window_, clip_, allowance, stats_.subdivision,
-                             stats_.arithmetic, [&](const Leaf& leaf) { stores_->catmull.store(patch, leaf); });
-  } else {
-    subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, allowance, stats_.subdivision, stats_.arithmetic,
-                 [&](const Fragment& f) { stores_->store.store(index, patch, f); });
-  }
+  subdivide(patch, allowance(), stats_.subdivision, stats_.arithmetic,
+            [&](const Fragment& f) { stores_->store.store(index, patch, f); },
+            [&](const Leaf& leaf) { stores_->catmull.store(patch, leaf); });
   stats_.visit_pool_used += pool_drawn(stats_.subdivision.visits - visits_before);
 }
 
+// What subdividing one patch in one band made, kept to be stored in patch order.
+struct BandPatches::Work {
+  bool culled = false;
+  std::uint64_t max_visits = 0;
+  SubdivisionCounts counts;
+  Fp11Errors errors;
+  std::vector<Fragment> fragments;
+  std::vector<Leaf> leaves;
+
+  // The same work as a subdivision with `max_visits` would make: one that stopped short of its
+  // bound, within that bound; one that reached its bound, at the same bound (work_bound.hpp: a
+  // subdivision with fewer visits allowed makes a prefix of one with more).
+  bool made_as_with(std::uint64_t visits) const {
+    return counts.bounded > 0 ? max_visits == visits : counts.visits <= visits;
+  }
+};
+
+void BandPatches::record(const ScreenPatchEntry& patch, Work& work) const {
+  subdivide(patch, work.max_visits, work.counts, work.errors, [&work](const Fragment& f) { work.fragments.push_back(f); },
+            [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
+}
+
+void BandPatches::draw_all(unsigned threads) {
+  const auto& patches = scene_.patches;
+  if (threads <= 1) {
+    for (std::size_t index = 0; index < patches.size(); ++index) draw(index, patches[index]);
+    return;
+  }
+  const std::uint64_t pool_used = stats_.visit_pool_used;
+  std::atomic<std::uint64_t> drawn{0};  // by the patches subdivided so far
+  const auto make = [&](std::size_t index, Work& work) {
+    work.culled = culled(patches[index]);
+    if (work.culled) return;
+    work.max_visits = visit_allowance(pool_, pool_used + drawn.load());
+    record(patches[index], work);
+    drawn += pool_drawn(work.counts.visits);
+  };
+  const auto use = [&](std::size_t index, Work& work) {
+    if (work.culled) {
+      ++stats_.patches_culled;
+      return;
+    }
+    begin(index);
+    if (!work.made_as_with(allowance())) {
+      work = Work{false, allowance(), {}, {}, {}, {}};
+      record(patches[index], work);
+    }
+    stats_.subdivision += work.counts;
+    stats_.arithmetic += work.errors;
+    for (const Fragment& f : work.fragments) stores_->store.store(index, patches[index], f);
+    for (const Leaf& leaf : work.leaves) stores_->catmull.store(patches[index], leaf);
+    stats_.visit_pool_used += pool_drawn(work.counts.visits);
+  };
+  make_in_parallel_use_in_order<Work>(patches.size(), threads, make, use);
+}
+
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
-                 RenderStats& stats, const RenderHooks& hooks) {
-  BandPatches patches(scene, layout, band, port, stats, hooks);
-  for (std::size_t index = 0; index < scene.patches.size(); ++index) patches.draw(index, scene.patches[index]);
+                 RenderStats& stats, const RenderHooks& hooks, unsigned threads) {
+  BandPatches(scene, layout, band, port, stats, hooks).draw_all(threads);
 }
 
 }  // namespace fb76

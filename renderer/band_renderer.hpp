@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "framebuffer/band_layout.hpp"
+#include "renderer/fp11_float.hpp"
 #include "renderer/frame_buffer_port.hpp"
 #include "renderer/render_stats.hpp"
 #include "renderer/screen_scene.hpp"
@@ -44,9 +45,21 @@ class BandPatches {
   BandPatches& operator=(const BandPatches&) = delete;
   // `index` is what the hooks are told; `patch` must outlive the call only.
   void draw(std::size_t index, const ScreenPatchEntry& patch);
+  // The scene's own patches, in scene order. With more than one thread they are subdivided
+  // ahead on the host, each with the visits the pool may still have for it, and stored on this
+  // thread in scene order; one whose work would differ under the bound that draw() gives it is
+  // subdivided again here, so the stores and counts are those of one thread.
+  void draw_all(unsigned threads);
 
  private:
   struct Stores;
+  struct Work;
+  bool culled(const ScreenPatchEntry& patch) const;
+  void begin(std::size_t index);
+  std::uint64_t allowance() const;  // what the next patch may visit (work_bound.hpp)
+  void subdivide(const ScreenPatchEntry& patch, std::uint64_t max_visits, SubdivisionCounts& counts,
+                 Fp11Errors& errors, const FragmentSink& fragment, const LeafSink& leaf) const;
+  void record(const ScreenPatchEntry& patch, Work& work) const;
   const ScreenScene& scene_;
   int y0_, y1_;
   PixelWindow window_;
@@ -58,8 +71,10 @@ class BandPatches {
 };
 
 // Assumes the band's planes hold what the caller wants tested against (normally cleared).
-// The layout gives the band's lines; the port reaches the words.
+// The layout gives the band's lines; the port reaches the words. With more than one thread the
+// patches are subdivided in parallel on the host and stored in scene order on the calling
+// thread: the bus cycles, the picture and the counts are those of one thread.
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
-                 RenderStats& stats, const RenderHooks& hooks = {});
+                 RenderStats& stats, const RenderHooks& hooks = {}, unsigned threads = 1);
 
 }  // namespace fb76

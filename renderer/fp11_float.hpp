@@ -29,6 +29,11 @@ struct Fp11Errors {
   // Of the fixed-point net (renderer/fixed_point.hpp): a result out of its range, saturated.
   std::uint64_t fixed_overflows = 0;
   std::uint64_t errors() const { return overflows + divisions_by_zero + bad_operands + fixed_overflows; }
+  Fp11Errors& operator+=(const Fp11Errors& o) {
+    overflows += o.overflows, underflows += o.underflows, divisions_by_zero += o.divisions_by_zero;
+    bad_operands += o.bad_operands, fixed_overflows += o.fixed_overflows;
+    return *this;
+  }
 };
 Fp11Errors& fp11_errors();  // this thread's
 

@@ -11,6 +11,7 @@
 #include "emu/commands/command_exit.hpp"
 #include "emu/commands/messages_to_stderr.hpp"
 #include "emu/commands/render_outputs.hpp"
+#include "emu/commands/threads_option.hpp"
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
 #include "renderer/scene_reader.hpp"
@@ -32,6 +33,7 @@ struct RenderOptions {
   std::string lod = "on";    // a scene tree's level of detail (docs/hierarchy.md)
   std::string prune = "on";  // a scene tree's pruning (off: for comparison only)
   int orbit_frames = 0;      // render this many frames round the look-at point, reporting the working set
+  unsigned threads = host_threads();
 };
 
 // The working set of each frame of an orbit, and how much of it the frame before held.
@@ -82,7 +84,7 @@ void run_render(const RenderOptions& o) {
     hooks.after_band = [&o, &outputs](int band, const Memory& m) {
       if (band == *o.dump_band) outputs.set_dump(m);
     };
-  const JobResult job = run_job(scene, layout, memory, hooks);
+  const JobResult job = run_job(scene, layout, memory, hooks, o.threads);
   for (const std::string& w : job.warnings) std::cerr << "fb76: warning: " << w << '\n';
   // An FP11 overflow is stored as zero, a fixed-point one saturated: the picture is wrong there,
   // so it is always said.
@@ -166,6 +168,7 @@ void add_render_command(CLI::App& app) {
                   "Render N frames round the look-at point and print each frame's working set (a scene tree)")
       ->check(CLI::Range(1, 100000))
       ->excludes("--dump");
+  add_threads_option(*cmd, options->threads);
   cmd->callback([options] { run_render(*options); });
 }
 

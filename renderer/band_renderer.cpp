@@ -203,23 +203,6 @@ class CatmullStore {
   std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer
 };
 
-// What subdividing one patch in one band made, kept to be stored in patch order.
-struct PatchWork {
-  bool culled = false;
-  std::uint64_t max_visits = 0;
-  SubdivisionCounts counts;
-  Fp11Errors errors;
-  std::vector<Fragment> fragments;
-  std::vector<Leaf> leaves;
-};
-
-// The same work as a subdivision with `max_visits` would make: one that stopped short of its
-// bound, within that bound; one that reached its bound, at the same bound (work_bound.hpp: a
-// subdivision with fewer visits allowed makes a prefix of one with more).
-bool made_as_with(const PatchWork& work, std::uint64_t max_visits) {
-  return work.counts.bounded > 0 ? work.max_visits == max_visits : work.counts.visits <= max_visits;
-}
-
 }  // namespace
 
 struct BandPatches::Stores {

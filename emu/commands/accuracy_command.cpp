@@ -73,7 +73,7 @@ void run_accuracy(const AccuracyOptions& o) {
   for (const std::string& name : o.scenes) {
     const Scene scene = accuracy_scene(name);
     std::cerr << "fb76 accuracy: tracing the reference of " << name << '\n';
-    const ReferencePicture reference(scene, 512, 512);
+    const TracedReference reference(scene, 512, 512);
     const ModeAccuracy double_mode = measure_mode(reference, Arithmetic::double_precision);
     for (Arithmetic a : modes) {
       ModeAccuracy m = a == Arithmetic::double_precision ? double_mode : measure_mode(reference, a);

@@ -54,7 +54,7 @@ bool neighbours_written(const Film& film, int x, int y) {
 
 void ErrorSummary::add(double e) { ++count, max = std::max(max, e), sum += e; }
 
-ReferencePicture::ReferencePicture(const Scene& s, int w, int h)
+TracedReference::TracedReference(const Scene& s, int w, int h)
     : scene(s), width(w), height(h), tracer(s, w, h), hits(static_cast<std::size_t>(w) * h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -64,7 +64,7 @@ ReferencePicture::ReferencePicture(const Scene& s, int w, int h)
     }
 }
 
-bool ReferencePicture::unsure(int x, int y) const {
+bool TracedReference::unsure(int x, int y) const {
   const bool centre = hits[static_cast<std::size_t>(y) * width + x].has_value();
   for (double dx : {-0.1, 0.0, 0.1})
     for (double dy : {-0.1, 0.0, 0.1})
@@ -72,7 +72,7 @@ bool ReferencePicture::unsure(int x, int y) const {
   return false;
 }
 
-ModeAccuracy measure_mode(const ReferencePicture& reference, Arithmetic arith) {
+ModeAccuracy measure_mode(const TracedReference& reference, Arithmetic arith) {
   Scene scene = reference.scene;
   scene.arith = arith;
   Memory memory;

@@ -25,8 +25,8 @@ struct ErrorSummary {
 };
 
 // The reference's answer at every pixel centre of a picture.
-struct ReferencePicture {
-  ReferencePicture(const Scene& scene, int width, int height);
+struct TracedReference {
+  TracedReference(const Scene& scene, int width, int height);
   const Scene& scene;
   int width, height;
   test::ReferenceTracer tracer;
@@ -61,7 +61,7 @@ struct ModeAccuracy {
 };
 
 // Renders the reference's scene in one arithmetic and measures it (the Utah layout, 512x512).
-ModeAccuracy measure_mode(const ReferencePicture& reference, Arithmetic arith);
+ModeAccuracy measure_mode(const TracedReference& reference, Arithmetic arith);
 
 // The depth difference from double precision, in codes, as colours on a scale of ±scale codes
 // (a labelled bar below the picture); pixels written by one render only in green (this mode)

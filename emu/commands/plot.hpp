@@ -10,12 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "emu/rgb.hpp"
+
 namespace fb76 {
 
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-  friend bool operator==(const Rgb&, const Rgb&) = default;
-};
 inline constexpr Rgb kPlotBackground{255, 255, 255};
 inline constexpr Rgb kPlotInk{0, 0, 0};  // axes, ticks, text
 inline constexpr Rgb kPlotGrid{228, 228, 228};

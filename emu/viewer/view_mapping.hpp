@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "emu/address_map.hpp"
+#include "emu/rgb.hpp"
 #include "framebuffer/band_layout.hpp"
 #include "framebuffer/memory.hpp"
 
@@ -31,10 +32,6 @@ struct ViewSettings {
 struct ViewImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // row-major, top row first
-};
-
-struct Rgb {
-  std::uint8_t r, g, b;
 };
 
 // The range of the address map a view shows; nullptr for the raw view, which shows every word.

@@ -175,14 +175,14 @@ class ModesOnTheSharedEdge : public ::testing::TestWithParam<Arithmetic> {
  protected:
   static void SetUpTestSuite() {
     scene_ = new Scene(shared_edge_scene(0.2));
-    reference_ = new ReferencePicture(*scene_, 512, 512);
+    reference_ = new TracedReference(*scene_, 512, 512);
   }
   static void TearDownTestSuite() {
     delete reference_;
     delete scene_;
   }
   static inline Scene* scene_;
-  static inline ReferencePicture* reference_;
+  static inline TracedReference* reference_;
 };
 
 TEST_P(ModesOnTheSharedEdge, NoHoleAndEveryDisagreementWhereTheReferenceIsUnsure) {

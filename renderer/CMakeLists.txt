@@ -49,11 +49,6 @@ foreach(mode IN ITEMS 1 2 3 4 5)  # float, fp11, fp11-chop, fixed, fixed-trunc: 
   else()
     target_link_libraries(fb76_arith_${mode} PRIVATE fb76_warnings)
   endif()
-  if(mode GREATER_EQUAL 4)
-    # The fixed-point net's points are read into Real where the core's loops bind them by
-    # reference: that conversion (the FP11's load of a 32-bit integer) is the mode.
-    target_compile_options(fb76_arith_${mode} PRIVATE -Wno-range-loop-construct)
-  endif()
   target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_arith_${mode}>)
 endforeach()
 

@@ -138,7 +138,7 @@ Real w_variation(const ScreenPatch& n, Axis axis) {
 constexpr FloatOps kPlaneTestOps{.add = 5, .mul = 4};
 
 bool all_outside(const ScreenPatch& n, const Vec4& a, Real b, FloatOps& tally) {
-  for (const Vec4& q : n.p) {
+  for (const Vec4 q : n.p) {
     tally += kPlaneTestOps;
     if (dot(a, q) + b >= 0) return false;
   }
@@ -385,13 +385,13 @@ class Subdivider {
 
   bool outside_depth(const ScreenPatch& n) const {
     Real lo = n.p[0].z, hi = n.p[0].z;
-    for (const Vec4& q : n.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
+    for (const Vec4 q : n.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
     return hi < clip_.near || lo > clip_.far;
   }
 
   static Real min_w(const ScreenPatch& n) {
     Real w = n.p[0].w;
-    for (const Vec4& q : n.p) w = std::min(w, q.w);
+    for (const Vec4 q : n.p) w = std::min(w, q.w);
     return w;
   }
 
@@ -474,7 +474,7 @@ class Subdivider {
     const Real area = abs((a.x * b.y - b.x * a.y) + (b.x * d.y - d.x * b.y) + (d.x * e.y - e.x * d.y) +
                                (e.x * a.y - a.x * e.y)) / 2;
     Real lo = piece.net.p[0].z, hi = lo;
-    for (const Vec4& q : piece.net.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
+    for (const Vec4 q : piece.net.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
     (*leaves_)(Leaf{x, y, piece.u0 + piece.du / 2, piece.v0 + piece.dv / 2, middle.q.z, area, hi - lo});
   }
 

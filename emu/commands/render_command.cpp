@@ -15,6 +15,8 @@
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
 #include "renderer/scene_reader.hpp"
+#include "renderer/scene_tree.hpp"
+#include "renderer/surface_texture.hpp"
 
 namespace fb76 {
 
@@ -37,6 +39,18 @@ struct RenderOptions {
 };
 
 // The working set of each frame of an orbit, and how much of it the frame before held.
+// Every texture of the scene read through `filter`: the flat objects' and a tree's patch
+// models' (a copy of the tree: scenes share theirs).
+void use_filter(Scene& scene, FilterKind filter) {
+  for (SceneObject& object : scene.objects)
+    if (object.texture) object.texture = with_filter(*object.texture, filter);
+  if (!scene.tree) return;
+  auto tree = std::make_shared<SceneTree>(*scene.tree);
+  for (Model& model : tree->models)
+    if (model.object && model.object->texture) model.object->texture = with_filter(*model.object->texture, filter);
+  scene.tree = std::move(tree);
+}
+
 void run_orbit(const RenderOptions& o, const Scene& scene, const BandLayout& layout, RenderOutputs& outputs) {
   std::cout << "frame  models  (in previous)  patches  (in previous)  bytes  host ms  emulated s\n";
   WorkingSet previous;
@@ -68,9 +82,7 @@ void run_render(const RenderOptions& o) {
   Scene scene = read_scene(o.scene);
   outputs.add_scene_inputs();
   for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
-  if (!o.filter.empty())
-    for (SceneObject& object : scene.objects)
-      if (object.texture) object.texture = with_filter(*object.texture, *filter_named(o.filter));
+  if (!o.filter.empty()) use_filter(scene, *filter_named(o.filter));
   if (!o.arith.empty()) scene.arith = *arithmetic_named(o.arith);
   scene.descent.lod = o.lod == "on";
   scene.descent.prune = o.prune == "on";

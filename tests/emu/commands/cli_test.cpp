@@ -144,5 +144,29 @@ TEST(Cli, RenderDumpIsDescribedBesideIt) {
   EXPECT_NE(text.find("band = 2"), std::string::npos) << text;
 }
 
+// --filter reads every texture through the filter it names, a scene tree's patch models' too:
+// figure 2's teapot as a model instanced once, point-sampled, reads one texel a lookup.
+TEST(Cli, FilterReachesTheTexturesOfASceneTreesModels) {
+  test::TempDir dir;
+  {
+    std::ofstream scene(dir / "tree.toml");
+    scene << "[camera]\neye = [5.0, -18.6, 8.0]\nlook_at = [0.26, 0.0, 1.45]\nup = [0.0, 0.0, 1.0]\nfov = 30.0\n"
+          << "[models.pot]\npatches = \"" << test::fixture("newell-teapot.txt").string() << "\"\n"
+          << "[models.pot.texture]\nfile = \"" << test::fixture("textures/grid.png").string()
+          << "\"\nwrap = \"repeat\"\nfilter = \"pyramid\"\n"
+          << "[[instance]]\nmodel = \"pot\"\n";
+  }
+  const auto max_texels = [&](const std::string& options) {
+    const ProgramRun r = run("render " + (dir / "tree.toml").string() + " -o " + (dir / "t.png").string() +
+                             " --stats" + options);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::size_t at = r.output.find("texture texels (max)");
+    EXPECT_NE(at, std::string::npos) << r.output;
+    return at == std::string::npos ? 0ull : std::stoull(r.output.substr(at + 26));
+  };
+  EXPECT_GT(max_texels(""), 1u);
+  EXPECT_EQ(max_texels(" --filter point"), 1u);
+}
+
 }  // namespace
 }  // namespace fb76

@@ -444,30 +444,37 @@ int frames_in(const std::filesystem::path& log) {
   return n;
 }
 
-// The user and system CPU time in a /proc stat file (fields 14, 15), in clock ticks.
-long thread_ticks(const std::filesystem::path& stat_file) {
-  std::string stat = read_text(stat_file);
-  stat = stat.substr(stat.rfind(')') + 2);  // after the command's name, which may hold spaces
-  std::istringstream fields(stat);
-  std::string field;
-  long utime = 0, stime = 0;
-  for (int k = 3; k <= 15 && fields >> field; ++k) {
-    if (k == 14) utime = std::stol(field);
-    if (k == 15) stime = std::stol(field);
-  }
-  return utime + stime;
+// A thread's time on a CPU so far, in nanoseconds: the first field of its schedstat, which the
+// scheduler keeps exactly (the tick counts of stat are sampled, and a thread that wakes briefly
+// under load can be charged whole ticks it did not use).
+long long thread_nanoseconds(const std::filesystem::path& task) {
+  std::istringstream fields(read_text(task / "schedstat"));
+  long long ns = 0;
+  fields >> ns;
+  return ns;
 }
 
-// User and system CPU time of a process so far, in clock ticks. Under ThreadSanitizer the
+#if defined(__SANITIZE_THREAD__)  // g++
+#define FB76_UNDER_TSAN 1
+#elif defined(__has_feature)      // clang
+#if __has_feature(thread_sanitizer)
+#define FB76_UNDER_TSAN 1
+#endif
+#endif
+
+// A process's time on a CPU so far, in nanoseconds: all its threads'. Under ThreadSanitizer the
 // runtime's own background thread (unnamed, like the program's) takes about 1 % of a core in any
 // process, whatever it does (6 ticks in 5 s measured while the window was blocked in its wait,
 // its main thread taking none): there the window's own thread, the main one, is measured.
-long cpu_ticks(pid_t pid) {
-  const std::string proc = "/proc/" + std::to_string(pid);
-#if defined(__SANITIZE_THREAD__)
-  return thread_ticks(proc + "/task/" + std::to_string(pid) + "/stat");
+long long cpu_nanoseconds(pid_t pid) {
+  const std::filesystem::path proc = "/proc/" + std::to_string(pid);
+#if defined(FB76_UNDER_TSAN)
+  return thread_nanoseconds(proc / "task" / std::to_string(pid));
 #else
-  return thread_ticks(proc + "/stat");
+  long long ns = 0;
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator(proc / "task", ec)) ns += thread_nanoseconds(task.path());
+  return ns;
 #endif
 }
 
@@ -495,19 +502,19 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
     settled = a == frames_in(logs[0]) && b == frames_in(logs[1]);
   }
   std::vector<int> frames;
-  std::vector<long> before;
+  std::vector<long long> before;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     frames.push_back(frames_in(logs[k]));
-    before.push_back(cpu_ticks(programs[k]->pid()));
+    before.push_back(cpu_nanoseconds(programs[k]->pid()));
   }
   std::this_thread::sleep_for(std::chrono::seconds(3));
   // Both read before either window closes: a closing window moves the focus, an event for the other.
-  std::vector<long> used;
-  for (std::size_t k = 0; k < runs.size(); ++k) used.push_back(cpu_ticks(programs[k]->pid()) - before[k]);
+  std::vector<long long> used;
+  for (std::size_t k = 0; k < runs.size(); ++k) used.push_back(cpu_nanoseconds(programs[k]->pid()) - before[k]);
   for (std::size_t k = 0; k < runs.size(); ++k) {
     EXPECT_EQ(frames_in(logs[k]), frames[k]) << "frames drawn while idle: " << runs[k][1];
-    const double share = static_cast<double>(used[k]) / (3.0 * static_cast<double>(sysconf(_SC_CLK_TCK)));
-    EXPECT_LT(share, 0.01) << runs[k][1] << ": " << used[k] << " ticks of CPU in 3 s";
+    const double share = static_cast<double>(used[k]) / 3e9;
+    EXPECT_LT(share, 0.01) << runs[k][1] << ": " << static_cast<double>(used[k]) / 1e6 << " ms of CPU in 3 s";
   }
   for (const auto& p : programs) {
     p->signal(SIGTERM);

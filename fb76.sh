@@ -11,7 +11,8 @@
 #   ./fb76.sh fuzz [SECONDS [JOBS]]
 #                              build the libFuzzer targets of the readers (in the asan preset's
 #                              build, which compiles everything for them) and run each for SECONDS
-#                              (default 60), JOBS at a time (default 1), niced, from the seeds of
+#                              (default 60) or 10^6 inputs, whichever comes first, JOBS at a time
+#                              (default 1), niced, from the seeds of
 #                              fixtures/ and the corpus of earlier runs (build/fuzz/corpus); what a
 #                              target finds is kept in build/fuzz/findings/TARGET
 #                              (docs/robustness.md)
@@ -97,11 +98,12 @@ fuzz_target() {
   mkdir -p "build/fuzz/corpus/$target" "build/fuzz/findings/$target"
   log="build/fuzz/findings/$target/last-run.log"
   echo "fb76: fuzzing $target for $seconds s (log: $log)"
-  # Niced: the machine is shared. -timeout: seconds per input. The inputs' files go to a folder
+  # Niced: the machine is shared. -timeout: seconds per input; -runs: a million inputs are enough
+  # for one run (docs/robustness.md), so a fast target ends early. The inputs' files go to a folder
   # of this run's on a tmpfs where there is one (several times faster than a disk), removed
   # afterwards (libFuzzer ends without running destructors).
   tmp=$(mktemp -d "$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/fb76-fuzz.XXXXXX")
-  if TMPDIR="$tmp" nice -n 10 "build/asan/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -timeout=25 \
+  if TMPDIR="$tmp" nice -n 10 "build/asan/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -runs=1000000 -timeout=25 \
        -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
        "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
     grep -E '^stat::number_of_executed_units' "$log" | sed "s/^/  $target: /" || true

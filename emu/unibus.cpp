@@ -11,14 +11,14 @@ void Unibus::attach(UnibusDevice& device) {
     if (device.first() <= other->last() && other->first() <= device.last())
       throw std::logic_error(std::string(device.name()) + ": registers overlap " + other->name());
   devices_.push_back(&device);
+  for (ByteAddress a = device.first(); a <= device.last(); a += 2) decode_[(a - kIoPage) / 2] = &device;
 }
 
 UnibusDevice& Unibus::device_at(ByteAddress address) const {
-  if (address >= kUnibusBytes)
-    throw BusTimeoutTrap(address);
-  for (UnibusDevice* d : devices_)
-    if (address >= d->first() && address <= (d->last() | 1u)) return *d;
-  throw BusTimeoutTrap(address);
+  if (address < kIoPage || address >= kUnibusBytes) throw BusTimeoutTrap(address);
+  UnibusDevice* d = decode_[(address - kIoPage) / 2];
+  if (!d) throw BusTimeoutTrap(address);
+  return *d;
 }
 
 std::uint16_t Unibus::read_word(ByteAddress address) {

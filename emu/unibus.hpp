@@ -7,6 +7,7 @@
 // access there is a bus timeout, as is one to an I/O-page address no device answers.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ class Unibus {
   UnibusDevice& device_at(ByteAddress address) const;  // traps as the processor would
 
   std::vector<UnibusDevice*> devices_;
+  // The I/O page decoded once, at attach: the device answering at each word, or none. Every
+  // word of a render crosses the bus, so this is a table look-up, not a search.
+  std::array<UnibusDevice*, (kUnibusBytes - kIoPage) / 2> decode_{};
 };
 
 }  // namespace fb76

@@ -26,41 +26,6 @@ Memory::Memory(std::size_t words)
   for (std::size_t i = 0; i < words; ++i) words_[i].store(0, relaxed);
 }
 
-WordIndex Memory::checked_index(ByteAddress address) const {
-  // The processor checks alignment before it starts a bus cycle, so an odd address traps as odd
-  // even where no memory answers.
-  if (address & 1u) throw OddAddressTrap(address);
-  if (address >= size_bytes()) throw BusTimeoutTrap(address);
-  return address >> 1;
-}
-
-// Only the renderer thread counts, so a load and a store (no locked read-modify-write) suffice.
-void Memory::count(std::atomic<std::uint64_t>& counter) {
-  counter.store(counter.load(relaxed) + 1, relaxed);
-}
-
-std::uint16_t Memory::read_word(ByteAddress address) {
-  const WordIndex i = checked_index(address);
-  count(reads_);
-  const std::uint16_t word = words_[i].load(relaxed);
-  if (monitor_) monitor_->after_read(address, word);
-  return word;
-}
-
-void Memory::write_word(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) {
-  const WordIndex i = checked_index(address);
-  const auto merged = [&](std::uint16_t old) {
-    return static_cast<std::uint16_t>((old & ~lane_mask) | (value & lane_mask));
-  };
-  if (monitor_) {
-    const std::uint16_t old = words_[i].load(relaxed);
-    monitor_->before_write(address, old, merged(old));
-  }
-  count(writes_);
-  // Loaded (again) after the monitor: the viewer may deposit a word while it holds the write.
-  words_[i].store(merged(words_[i].load(relaxed)), relaxed);
-}
-
 std::uint8_t Memory::read_byte(ByteAddress address) {
   const std::uint16_t word = read_word(address & ~ByteAddress{1});
   return static_cast<std::uint8_t>((address & 1u) ? word >> 8 : word & 0xFF);

@@ -88,4 +88,41 @@ class Memory {
   BusMonitor* monitor_ = nullptr;
 };
 
+// The bus cycles are defined here, inline: every word of a render is one.
+
+inline WordIndex Memory::checked_index(ByteAddress address) const {
+  // The processor checks alignment before it starts a bus cycle, so an odd address traps as odd
+  // even where no memory answers.
+  if (address & 1u) throw OddAddressTrap(address);
+  if (address >= size_bytes()) throw BusTimeoutTrap(address);
+  return address >> 1;
+}
+
+// Only the renderer thread counts, so a load and a store (no locked read-modify-write) suffice.
+inline void Memory::count(std::atomic<std::uint64_t>& counter) {
+  counter.store(counter.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+}
+
+inline std::uint16_t Memory::read_word(ByteAddress address) {
+  const WordIndex i = checked_index(address);
+  count(reads_);
+  const std::uint16_t word = words_[i].load(std::memory_order_relaxed);
+  if (monitor_) monitor_->after_read(address, word);
+  return word;
+}
+
+inline void Memory::write_word(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) {
+  const WordIndex i = checked_index(address);
+  const auto merged = [&](std::uint16_t old) {
+    return static_cast<std::uint16_t>((old & ~lane_mask) | (value & lane_mask));
+  };
+  if (monitor_) {
+    const std::uint16_t old = words_[i].load(std::memory_order_relaxed);
+    monitor_->before_write(address, old, merged(old));
+  }
+  count(writes_);
+  // Loaded (again) after the monitor: the viewer may deposit a word while it holds the write.
+  words_[i].store(merged(words_[i].load(std::memory_order_relaxed)), std::memory_order_relaxed);
+}
+
 }  // namespace fb76

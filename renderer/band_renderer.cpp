@@ -120,12 +120,13 @@ class CatmullStore {
 
   CatmullStore(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port, RenderStats& stats)
       : scene_(scene), width_(layout.width()), first_line_(layout.band_first_line(band)), port_(port), stats_(stats),
-        coverage_(layout.plane_words(), 0.0f) {}
+        plane_words_(layout.plane_words()) {}
 
   void store(const ScreenPatchEntry& patch, const Leaf& leaf) {
     ++stats_.fragments;
     const int line = leaf.y - first_line_;
     const std::size_t pixel = static_cast<std::size_t>(line) * static_cast<std::size_t>(width_) + leaf.x;
+    if (coverage_.empty()) coverage_.assign(plane_words_, 0.0f);  // at the band's first leaf
     const int depth = scene_.depth.encode(leaf.eye_depth).bits();
     stats_.shading += kDepthWordOps;
     const int held = port_.read_depth(leaf.x, line);
@@ -200,7 +201,8 @@ class CatmullStore {
   int first_line_;
   FrameBufferPort& port_;
   RenderStats& stats_;
-  std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer
+  std::size_t plane_words_;
+  std::vector<float> coverage_;  // the extra word per pixel, outside the frame buffer (made when first needed)
 };
 
 }  // namespace
@@ -238,7 +240,8 @@ void BandPatches::subdivide(const ScreenPatchEntry& patch, std::uint64_t max_vis
   if (texture && texture->filter() == FilterKind::catmull) {
     subdivide_into_leaves_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, leaf);
   } else {
-    subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, fragment);
+    subdivide_in(scene_.scene.arith, patch.screen, window_, clip_, max_visits, counts, errors, fragment,
+                 scene_.scene.subdivision);
   }
 }
 

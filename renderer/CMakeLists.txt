@@ -21,6 +21,7 @@ add_library(fb76_renderer
   shading_in.cpp
   subdivision.cpp
   subdivision_in.cpp
+  subdivision_end.cpp
   surface_texture.cpp
   texture.cpp
   texture_filter.cpp

@@ -25,6 +25,7 @@ std::ostream& operator<<(std::ostream& os, const RenderStats& s) {
   line("newton iterations", s.subdivision.newton_iterations);
   line("net evaluations", s.subdivision.net_evaluations);
   line("leaves (under a pixel)", s.subdivision.leaves);
+  if (s.subdivision.scanned > 0) line("pieces scanned directly", s.subdivision.scanned);
   line("pieces culled", s.subdivision.culled);
   line("capped subdivisions", s.subdivision.capped);
   line("pieces at the work bound", s.subdivision.bounded);

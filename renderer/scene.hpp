@@ -14,6 +14,7 @@
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
 #include "renderer/environment.hpp"
+#include "renderer/subdivision_end.hpp"
 #include "renderer/surface_texture.hpp"
 
 namespace fb76 {
@@ -59,6 +60,7 @@ struct Scene {
   std::optional<Real> far;
   std::optional<Environment> environment;  // what reflective objects mirror
   Arithmetic arith = Arithmetic::double_precision;  // of the subdivision ([render] arith)
+  SubdivisionEnd subdivision = SubdivisionEnd::pixel;  // where it stops ([render] subdivision)
   std::vector<std::string> warnings;       // "file:line: warning: ..." for the user
 };
 

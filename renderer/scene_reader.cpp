@@ -152,12 +152,16 @@ Light read_light(const std::filesystem::path& file, const toml::table& t) {
 }
 
 // [render]: how the renderer computes (docs/scene-format.md).
-Arithmetic read_arithmetic(const std::filesystem::path& file, const toml::table& t) {
-  TableReader r(file, t, "[render]", {"arith"});
+void read_render(const std::filesystem::path& file, const toml::table& t, Scene& scene) {
+  TableReader r(file, t, "[render]", {"arith", "subdivision"});
   const std::string name = r.string("arith", "double");
   const auto arith = arithmetic_named(name);
   if (!arith) r.fail_at("arith", "unknown arithmetic '" + name + "': expected one of " + kArithmeticNames);
-  return *arith;
+  scene.arith = *arith;
+  const std::string end_name = r.string("subdivision", "pixel");
+  const auto end = subdivision_end_named(end_name);
+  if (!end) r.fail_at("subdivision", "unknown subdivision '" + end_name + "': expected one of " + kSubdivisionEndNames);
+  scene.subdivision = *end;
 }
 
 // The picture a table's 'file' names; a file that cannot be read is an error at that line.
@@ -410,7 +414,7 @@ Scene read_scene(const std::filesystem::path& path) {
   Scene scene;
   scene.camera = read_camera(path, subtable(path, root, "camera", true), scene);
   scene.light = read_light(path, subtable(path, root, "light", false));
-  scene.arith = read_arithmetic(path, subtable(path, root, "render", false));
+  read_render(path, subtable(path, root, "render", false), scene);
   if (root.contains("environment"))
     scene.environment = read_environment(path, subtable(path, root, "environment", true), scene);
 

@@ -184,7 +184,77 @@ void derivatives_of(const ScreenPatch& n, const CubicBasis& bs, const CubicBasis
     }
 }
 
+// A net as the 1976 program evaluated it: the Bernstein sums, whose operations are counted whole
+// (kNetEvaluateOps) at each point, its derivatives included.
+class BernsteinNet {
+ public:
+  static constexpr FloatOps kPointOps = kNetEvaluateOps;
+  static constexpr FloatOps kDerivativesOps{};
+  explicit BernsteinNet(const ScreenPatch& n) : n_(n) {}
+  Vec4 point(Vec2 st) {
+    bs_ = CubicBasis(st.x), bt_ = CubicBasis(st.y);
+    return point_of(n_, bs_, bt_);
+  }
+  // At the last point.
+  void derivatives(Vec4& qs, Vec4& qt) const { derivatives_of(n_, bs_, bt_, qs, qt); }
+
+ private:
+  const ScreenPatch& n_;
+  CubicBasis bs_{Real(0)}, bt_{Real(0)};
+};
+
+// A scanned piece's net in the power basis of its own square, evaluated by Horner's rule: a
+// point with its derivatives in about half the operations of the Bernstein sums. Converting
+// costs about one evaluation, and a scanned piece is evaluated many times.
+class PowerNet {
+ public:
+  // A point: four cubics in t and one in s, each three products and sums of four coordinates.
+  static constexpr FloatOps kPointOps = 5 * FloatOps{.add = 12, .mul = 12};
+  // The derivatives: along s one quadratic (and its scalings); along t four quadratics, one cubic.
+  static constexpr FloatOps kDerivativesOps = FloatOps{.add = 8, .mul = 16} + 4 * FloatOps{.add = 8, .mul = 16} +
+                                              FloatOps{.add = 12, .mul = 12};
+  // The conversion: eight cubics of four coordinates, each seven sums and four products.
+  static constexpr FloatOps kConversionOps = 8 * FloatOps{.add = 28, .mul = 16};
+
+  explicit PowerNet(const ScreenPatch& n) {
+    std::array<Vec4, 16> rows;  // each row's cubic in t in the power basis
+    for (int i = 0; i < 4; ++i) to_power(at(n, i, 0), at(n, i, 1), at(n, i, 2), at(n, i, 3), &rows[4 * i], 1);
+    for (int j = 0; j < 4; ++j) to_power(rows[j], rows[4 + j], rows[8 + j], rows[12 + j], &a_[j], 4);
+  }
+  Vec4 point(Vec2 st) {
+    s_ = st.x, t_ = st.y;
+    for (int i = 0; i < 4; ++i) rows_[i] = ((a_[4 * i + 3] * t_ + a_[4 * i + 2]) * t_ + a_[4 * i + 1]) * t_ + a_[4 * i];
+    return ((rows_[3] * s_ + rows_[2]) * s_ + rows_[1]) * s_ + rows_[0];
+  }
+  // At the last point.
+  void derivatives(Vec4& qs, Vec4& qt) const {
+    qs = (rows_[3] * (3 * s_) + rows_[2] * Real(2)) * s_ + rows_[1];
+    std::array<Vec4, 4> d;
+    for (int i = 0; i < 4; ++i) d[i] = (a_[4 * i + 3] * (3 * t_) + a_[4 * i + 2] * Real(2)) * t_ + a_[4 * i + 1];
+    qt = ((d[3] * s_ + d[2]) * s_ + d[1]) * s_ + d[0];
+  }
+
+ private:
+  // The cubic with Bernstein coefficients b0..b3 in the power basis, written at out[0], out[step], ...
+  static void to_power(Vec4 b0, Vec4 b1, Vec4 b2, Vec4 b3, Vec4* out, int step) {
+    out[0] = b0;
+    out[step] = (b1 - b0) * Real(3);
+    out[2 * step] = (b0 - b1 * Real(2) + b2) * Real(3);
+    out[3 * step] = b3 - b0 + (b1 - b2) * Real(3);
+  }
+  std::array<Vec4, 16> a_;    // a_[4i + j]: the coefficient of s^i t^j
+  std::array<Vec4, 4> rows_;  // at the last point: each row's cubic in t
+  Real s_ = 0, t_ = 0;
+};
+
 enum class Solve { inside, outside, failed };
+
+// The screen derivatives of a leaf's image along s and t, where Newton last stepped (known
+// unless its start was already the solution).
+struct ScreenJacobian {
+  Vec2 ds, dt;
+  bool known;
+};
 
 // A solution inside a leaf: its parameters in the leaf's square and its eye depth.
 struct Answer {
@@ -235,16 +305,17 @@ Vec2 edge_margin(const Vec2& ds, const Vec2& dt) {
   return Vec2(margin(ds), margin(dt));
 }
 
-Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t,
-                   Real& eye_depth, SubdivisionCounts& counts) {
+template <class Net>
+Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Real& eye_depth,
+                   SubdivisionCounts& counts, ScreenJacobian* jacobian = nullptr) {
   Vec2 next = start, at = start, ds(1, 0), dt(0, 1);
   Real residual = std::numeric_limits<Real>::max(), depth = 0;
+  bool derived = false;  // ds and dt are the screen derivatives at the last step's start
   for (int step = 0; step < kNewtonSteps; ++step) {
     at = next;
-    const CubicBasis bs(at.x), bt(at.y);
-    NetPoint p{point_of(n, bs, bt), Vec4(0), Vec4(0)};
+    NetPoint p{n.point(at), Vec4(0), Vec4(0)};
     ++counts.newton_iterations, ++counts.net_evaluations;
-    counts.ops += kNetEvaluateOps + ops::compares(1);
+    counts.ops += Net::kPointOps + ops::compares(1);
     if (!(p.q.w > 0)) return Solve::failed;
     counts.ops += kResidualOps;
     const Real iw = 1 / p.q.w;
@@ -253,10 +324,12 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
     residual = std::max(abs(f.x), abs(f.y));
     depth = p.q.z;
     if (residual < kConverged) break;
-    derivatives_of(n, bs, bt, p.qs, p.qt);
+    n.derivatives(p.qs, p.qt);
+    counts.ops += Net::kDerivativesOps;
     // d(X/W) = (dX - (X/W) dW) / W
     ds = Vec2((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
+    derived = true;
     const Real det = ds.x * dt.y - ds.y * dt.x;
     counts.ops += kDerivativeOps;
     if (!(abs(det) > 0)) break;
@@ -278,6 +351,7 @@ Solve solve_centre(const ScreenPatch& n, Vec2 c, Vec2 start, bool folds, Real& s
   s = std::clamp(at.x, Real(0), Real(1));
   t = std::clamp(at.y, Real(0), Real(1));
   eye_depth = depth;
+  if (jacobian) *jacobian = ScreenJacobian{ds, dt, derived};
   return Solve::inside;
 }
 
@@ -300,11 +374,34 @@ constexpr FloatOps kEmitCentreOps{.add = 2, .mul = 2};
 constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 11, .div = 2} + ops::compares(32) +
                                   FloatOps{.add = 1};
 
+// The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
+// bilinear map of their corners, whose W varies by at most kScanWSpread (the image is then that
+// of the projected net to well under a pixel).
+constexpr Real kScanSize = 8;
+constexpr Real kScanFlat = 0.125;
+constexpr Real kScanWSpread = 1.0 / 16;
+constexpr int kBilinearSteps = 4;          // from the middle
+constexpr int kBilinearStepsOnTheRow = 2;  // from the centre before
+// Of the test: W's spread (16 points, two compares each, a difference, a product, a compare); the
+// flatness (16 bilinear points, each 8 products and 6 sums, 2 differences and 2 compares); the
+// mean directions and their cross product; 24 edges, each its differences, two crosses, a product
+// by the sign and a compare.
+constexpr FloatOps kScannableOps = ops::compares(33) + FloatOps{.add = 1, .mul = 1} +
+                                   16 * (FloatOps{.add = 8, .mul = 8} + ops::compares(2)) +
+                                   FloatOps{.add = 13, .mul = 2} + 24 * FloatOps{.add = 5, .mul = 5};
+// A step of the bilinear map's Newton: its point, two derivatives, the determinant, the update.
+constexpr FloatOps kBilinearStepOps{.add = 22, .mul = 22, .div = 2};
+// Of the reach: at four corners two derivatives (8 sums, 8 products), the determinant, two
+// lengths (a square root each) and two divisions, and the maxima.
+constexpr FloatOps kReachOps = 4 * FloatOps{.add = 14, .mul = 16, .div = 2, .sqrt = 2} + ops::compares(8);
+// Of a scanned fragment's corners: the two columns of J, its determinant and four corners.
+constexpr FloatOps kScannedCornersOps = FloatOps{.add = 1, .mul = 2, .div = 4} + 4 * FloatOps{.add = 6, .mul = 4, .div = 2};
+
 class Subdivider {
  public:
   Subdivider(const PixelWindow& window, const DepthClip& clip, SubdivisionCounts& counts,
-             const FragmentSink& emit, const LeafSink* leaves = nullptr)
-      : window_(window), clip_(clip), counts_(counts), emit_(emit), leaves_(leaves),
+             const FragmentSink& emit, const LeafSink* leaves = nullptr, bool scan = false)
+      : window_(window), clip_(clip), counts_(counts), emit_(emit), leaves_(leaves), scan_(scan && !leaves),
         stack_(std::make_unique_for_overwrite<Piece[]>(kStackSize)) {}
 
   // An explicit stack, never recursion. Each entry above the bottom is the second half of the
@@ -365,6 +462,15 @@ class Subdivider {
       }
       return false;
     }
+    if (scan_ && b.x_max - b.x_min < kScanSize && b.y_max - b.y_min < kScanSize) {
+      counts_.ops += kScannableOps;
+      Real flatness;
+      if (scannable(piece.net, screen, flatness)) {
+        ++counts_.scanned;
+        scan_centres(piece, b, screen, flatness);
+        return false;
+      }
+    }
     counts_.ops += kChooseAxisOps;
     return split_in_place(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v)
                                      ? Axis::u : Axis::v);
@@ -423,13 +529,14 @@ class Subdivider {
     const bool folds = may_fold(screen);
     counts_.ops += kMayFoldOps;
     const std::size_t starts = folds ? kStarts.size() : 1;
+    BernsteinNet net(piece.net);
     for (int y = y_first; y <= y_last; ++y) {
       for (int x = x_first; x <= x_last; ++x) {
         std::optional<Answer> nearest;
         bool failed = false, found = false;
         for (std::size_t k = 0; k < starts; ++k) {
           Answer a;
-          const Solve r = solve_centre(piece.net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, a.st.x, a.st.y,
+          const Solve r = solve_centre(net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, a.st.x, a.st.y,
                                        a.eye_depth, counts_);
           failed = failed || r == Solve::failed;
           if (r != Solve::inside) continue;
@@ -446,6 +553,150 @@ class Subdivider {
         if (failed && !found) ++counts_.newton_failures;
       }
     }
+  }
+
+  // The direct scan: a piece a few pixels across whose image is within kScanFlat of the bilinear
+  // map of its corners and cannot fold has each centre's preimage found by Newton on its own net,
+  // started where the bilinear map puts the centre, instead of being split down to leaves under a
+  // pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
+  // still tile the parameter square, so the coverage is that of the leaves.
+  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real& flatness) const {
+    if (clip_.perspective) {
+      Real lo = net.p[0].w, hi = lo;
+      for (const Vec4 q : net.p) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
+      if (!(hi - lo <= lo * kScanWSpread)) return false;
+    }
+    flatness = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const Vec2 d = s[4 * i + j] - bilinear(s, Vec2(Real(i) / 3, Real(j) / 3));
+        flatness = std::max(flatness, std::max(abs(d.x), abs(d.y)));
+      }
+    return flatness <= kScanFlat && folds_nowhere(s);
+  }
+
+  // The control polygon's edges along u all lie within 45 degrees of the mean u direction U, in the
+  // affine frame of U and the mean v direction V, and those along v within 45 degrees of V: the
+  // image's derivatives along u and v (positive combinations of those edges) then never align,
+  // and the image cannot fold.
+  static bool folds_nowhere(const std::array<Vec2, 16>& s) {
+    const auto cross = [](Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; };
+    const Vec2 u = s[12] - s[0] + s[15] - s[3], v = s[3] - s[0] + s[15] - s[12];
+    const Real det = cross(u, v);
+    if (!(abs(det) > 0)) return false;
+    const Real sign = det > 0 ? 1 : -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const Vec2 du = s[4 * (i + 1) + j] - s[4 * i + j], dv = s[4 * j + i + 1] - s[4 * j + i];
+        // du = a U + b V with a det = cross(du, V), b det = cross(U, du); it needs a > |b|.
+        if (!(sign * cross(du, v) > abs(cross(u, du)))) return false;
+        if (!(sign * cross(u, dv) > abs(cross(dv, v)))) return false;
+      }
+    return true;
+  }
+
+  // The bilinear map of the net's corners at (s, t): (0, 0), (0, 1), (1, 0), (1, 1) are
+  // screen[0], [3], [12], [15].
+  static Vec2 bilinear(const std::array<Vec2, 16>& s, Vec2 st) {
+    return (1 - st.x) * ((1 - st.y) * s[0] + st.y * s[3]) + st.x * ((1 - st.y) * s[12] + st.y * s[15]);
+  }
+
+  // Where the bilinear map of the corners puts the centre c: Newton on that map from `st` (the
+  // middle, or the preimage of the centre before on the same row, a pixel away).
+  static Vec2 bilinear_preimage(const std::array<Vec2, 16>& s, Vec2 c, Vec2 st, int steps) {
+    for (int step = 0; step < steps; ++step) {
+      const Vec2 f = bilinear(s, st) - c;
+      const Vec2 ds = (1 - st.y) * (s[12] - s[0]) + st.y * (s[15] - s[3]);
+      const Vec2 dt = (1 - st.x) * (s[3] - s[0]) + st.x * (s[15] - s[12]);
+      const Real det = ds.x * dt.y - ds.y * dt.x;
+      if (!(abs(det) > 0)) break;
+      st -= Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
+    }
+    return st;
+  }
+
+  // How far outside the unit square the bilinear preimage of a centre the piece covers can lie,
+  // in s and in t: the surface is within `flatness` of the bilinear map each way (its control
+  // points are, and it lies in their hull; so within sqrt(2) flatness), and a screen distance r
+  // moves the preimage by up to r |dt| / |det| in s (the inverse's row); taken at the corner where
+  // that is largest, with a hundredth of a pixel for the rounding, and doubled for the map's
+  // curvature between corners.
+  static Vec2 bilinear_reach(const std::array<Vec2, 16>& s, Real flatness) {
+    const Real r = 2 * Real(1.4143) * (flatness + Real(0.01));
+    Vec2 reach(0);
+    for (const Vec2 st : {Vec2(0, 0), Vec2(0, 1), Vec2(1, 0), Vec2(1, 1)}) {
+      const Vec2 ds = (1 - st.y) * (s[12] - s[0]) + st.y * (s[15] - s[3]);
+      const Vec2 dt = (1 - st.x) * (s[3] - s[0]) + st.x * (s[15] - s[12]);
+      const Real det = abs(ds.x * dt.y - ds.y * dt.x);
+      reach.x = std::max(reach.x, r * length(dt) / det);
+      reach.y = std::max(reach.y, r * length(ds) / det);
+    }
+    return reach;
+  }
+
+  static bool in_square(Vec2 st, Vec2 reach) {
+    return st.x >= -reach.x && st.x <= 1 + reach.x && st.y >= -reach.y && st.y <= 1 + reach.y;
+  }
+
+  void scan_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen, Real flatness) {
+    const int x_first = std::max(window_.x_begin, static_cast<int>(ceil(b.x_min - 0.5)));
+    const int x_last = std::min(window_.x_end - 1, static_cast<int>(floor(b.x_max - 0.5)));
+    const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
+    const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
+    counts_.ops += kCentreRangeOps + kReachOps + PowerNet::kConversionOps;
+    const Vec2 reach = bilinear_reach(screen, flatness);
+    PowerNet net(piece.net);
+    for (int y = y_first; y <= y_last; ++y) {
+      Vec2 start(0.5, 0.5);
+      for (int x = x_first; x <= x_last; ++x) {
+        const Vec2 c(x + 0.5, y + 0.5);
+        const int steps = x == x_first ? kBilinearSteps : kBilinearStepsOnTheRow;
+        start = bilinear_preimage(screen, c, start, steps);
+        counts_.ops += steps * kBilinearStepOps + kSquareTestOps;
+        if (!in_square(start, reach)) continue;  // no point of the piece comes near c
+        Answer a{};
+        ScreenJacobian jacobian;
+        const Solve r = solve_centre(net, c, start, false, a.st.x, a.st.y, a.eye_depth, counts_, &jacobian);
+        if (r == Solve::failed) ++counts_.newton_failures;
+        if (r != Solve::inside) continue;
+        counts_.ops += kClipTestOps;
+        if (a.eye_depth < clip_.near || a.eye_depth > clip_.far) {
+          ++counts_.clipped;
+          continue;
+        }
+        emit_scanned(piece, net, x, y, a, jacobian);
+      }
+    }
+  }
+
+  // A scanned fragment's corners are those of its own pixel, at the parameters the surface's
+  // derivatives there give them: the texture filter's affine map is then the pixel's.
+  void emit_scanned(const Piece& piece, PowerNet& net, int x, int y, const Answer& a, ScreenJacobian j) {
+    if (!j.known) {
+      const Vec4 q = net.point(a.st);
+      Vec4 qs, qt;
+      net.derivatives(qs, qt);
+      ++counts_.net_evaluations;
+      counts_.ops += PowerNet::kPointOps + PowerNet::kDerivativesOps + kResidualOps + kDerivativeOps;
+      const Real iw = 1 / q.w;
+      const Vec2 p(q.x * iw, q.y * iw);
+      j = ScreenJacobian{Vec2((qs.x - p.x * qs.w) * iw, (qs.y - p.y * qs.w) * iw),
+                         Vec2((qt.x - p.x * qt.w) * iw, (qt.y - p.y * qt.w) * iw), true};
+    }
+    counts_.ops += kScannedCornersOps;
+    const Vec2 ju = j.ds / piece.du, jv = j.dt / piece.dv;  // screen per unit of u and of v
+    const Real det = ju.x * jv.y - ju.y * jv.x;
+    const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);
+    const Vec2 c(x + 0.5, y + 0.5);
+    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
+    static constexpr std::array<Vec2, 4> kOffsets = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5), Vec2(0.5, 0.5)};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const Vec2 d = kOffsets[k];
+      f.corner_xy[k] = c + d;
+      // (du, dv) = J^-1 d; with no area on screen every corner is the centre (a degenerate footprint).
+      f.corner_uv[k] = abs(det) > 0 ? uv + Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det : uv;
+    }
+    emit_(f);
   }
 
   void emit_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, const Answer& a) {
@@ -498,6 +749,7 @@ class Subdivider {
   SubdivisionCounts& counts_;
   const FragmentSink& emit_;
   const LeafSink* leaves_;
+  bool scan_;  // SubdivisionEnd::scan (never for Catmull's leaves, which are the pixel's parts)
   std::unique_ptr<Piece[]> stack_;  // not cleared: each entry is written before it is read
   std::size_t top_ = 0;
 };
@@ -505,13 +757,13 @@ class Subdivider {
 }  // namespace
 
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit) {
-  Subdivider(window, clip, counts, emit).run(patch, max_visits);
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit, SubdivisionEnd end) {
+  Subdivider(window, clip, counts, emit, nullptr, end == SubdivisionEnd::scan).run(patch, max_visits);
 }
 
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit) {
-  subdivide(patch, window, clip, ::fb76::default_visits(window), counts, emit);
+  subdivide(patch, window, clip, ::fb76::default_visits(window), counts, emit, SubdivisionEnd::pixel);
 }
 
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,

@@ -17,6 +17,7 @@
 
 #include "renderer/float_ops.hpp"
 #include "renderer/real.hpp"
+#include "renderer/subdivision_end.hpp"
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
@@ -51,6 +52,7 @@ struct Fragment {
 struct SubdivisionCounts {
   std::uint64_t splits = 0;           // nets split in two
   std::uint64_t leaves = 0;           // pieces under a pixel
+  std::uint64_t scanned = 0;          // pieces a few pixels across scanned directly (Pieces::scanned)
   std::uint64_t culled = 0;           // pieces dropped whole: outside the window or depth range
   std::uint64_t capped = 0;           // pieces dropped because they cannot shrink (kMaxLevel splits)
   std::uint64_t bounded = 0;          // pieces left unvisited at the work bound (renderer/work_bound.hpp)
@@ -62,7 +64,7 @@ struct SubdivisionCounts {
   FloatOps ops;                        // what all of it computed
 
   SubdivisionCounts& operator+=(const SubdivisionCounts& o) {
-    splits += o.splits, leaves += o.leaves, culled += o.culled, capped += o.capped, bounded += o.bounded;
+    splits += o.splits, leaves += o.leaves, scanned += o.scanned, culled += o.culled, capped += o.capped, bounded += o.bounded;
     newton_failures += o.newton_failures, clipped += o.clipped, visits += o.visits;
     net_evaluations += o.net_evaluations, newton_iterations += o.newton_iterations, ops += o.ops;
     return *this;
@@ -86,8 +88,12 @@ inline std::uint64_t default_visits(const PixelWindow& window) {
 
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                SubdivisionCounts& counts, const FragmentSink& emit);
+// `end` says where the splitting stops (renderer/subdivision_end.hpp). A scanned piece holds at
+// most (kScanSize + 1)^2 pixel centres, each given at most kNewtonSteps steps, so the work stays
+// bounded by the visits.
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit);
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit,
+               SubdivisionEnd end = SubdivisionEnd::pixel);
 
 // A leaf as Catmull's 1974 texture averaging used it: a patch fragment about a pixel in size,
 // sampled at its middle, weighted by the area it covers.

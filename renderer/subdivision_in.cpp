@@ -5,16 +5,17 @@
 namespace fb76 {
 
 void subdivide_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-                  std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit) {
+                  std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit,
+                  SubdivisionEnd end) {
   switch (arith) {
-    case Arithmetic::double_precision: return subdivide(patch, window, clip, max_visits, counts, emit);
-    case Arithmetic::host_float: return arith_float::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
-    case Arithmetic::fp11: return arith_fp11::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
+    case Arithmetic::double_precision: return subdivide(patch, window, clip, max_visits, counts, emit, end);
+    case Arithmetic::host_float: return arith_float::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit, end);
+    case Arithmetic::fp11: return arith_fp11::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit, end);
     case Arithmetic::fp11_chop:
-      return arith_fp11_chop::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
-    case Arithmetic::fixed: return arith_fixed::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
+      return arith_fp11_chop::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit, end);
+    case Arithmetic::fixed: return arith_fixed::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit, end);
     case Arithmetic::fixed_trunc:
-      return arith_fixed_trunc::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit);
+      return arith_fixed_trunc::subdivide_from_double(patch, window, clip, max_visits, counts, errors, emit, end);
   }
 }
 

@@ -13,7 +13,8 @@ namespace fb76 {
 // overflows, ...); double and float report nothing.
 // At most `max_visits` pieces are looked at, as in subdivide().
 void subdivide_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-                  std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit);
+                  std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors, const FragmentSink& emit,
+                  SubdivisionEnd end = SubdivisionEnd::pixel);
 void subdivide_into_leaves_in(Arithmetic arith, const ScreenPatch& patch, const PixelWindow& window,
                               const DepthClip& clip, std::uint64_t max_visits, SubdivisionCounts& counts,
                               Fp11Errors& errors, const LeafSink& emit);

@@ -39,6 +39,7 @@ add_executable(fb76_tests
   renderer/arithmetic_modes_test.cpp
   renderer/bezier_patch_test.cpp
   renderer/coverage_test.cpp
+  renderer/direct_scan_test.cpp
   renderer/fixed_point_test.cpp
   renderer/fp11_float_test.cpp
   renderer/hostile_geometry_test.cpp

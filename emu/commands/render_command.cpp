@@ -31,6 +31,7 @@ struct RenderOptions {
   std::optional<int> dump_band;
   std::string filter;
   std::string arith;  // empty: the scene's ([render] arith, double by default)
+  std::string subdivision;  // empty: the scene's ([render] subdivision, pixel by default)
   bool stats = false;
   std::string lod = "on";    // a scene tree's level of detail (docs/hierarchy.md)
   std::string prune = "on";  // a scene tree's pruning (off: for comparison only)
@@ -84,6 +85,7 @@ void run_render(const RenderOptions& o) {
   for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
   if (!o.filter.empty()) use_filter(scene, *filter_named(o.filter));
   if (!o.arith.empty()) scene.arith = *arithmetic_named(o.arith);
+  if (!o.subdivision.empty()) scene.subdivision = *subdivision_end_named(o.subdivision);
   scene.descent.lod = o.lod == "on";
   scene.descent.prune = o.prune == "on";
   if (o.orbit_frames > 0) {
@@ -138,6 +140,8 @@ void run_render(const RenderOptions& o) {
                 << job.working_set.patches.size() << " patches, " << job.working_set.bytes
                 << " bytes (docs/hierarchy.md)\n";
     print_emulated_time(std::cout, job.time);
+    if (scene.subdivision == SubdivisionEnd::scan)
+      std::cout << "  (of the direct scan, --subdivision scan: not the 1976 program, which --subdivision pixel times)\n";
     std::cout << "host time                 " << std::fixed << std::setprecision(1) << job.stats.wall_seconds * 1000
               << " ms\n" << std::defaultfloat;
   }
@@ -169,6 +173,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--arith", options->arith,
                   std::string("Arithmetic of the subdivision and shading (default: the scene's, else double): ") + kArithmeticNames)
       ->check(CLI::IsMember(arithmetic_names()));
+  cmd->add_option("--subdivision", options->subdivision,
+                  std::string("Where the splitting stops (default: the scene's, else pixel): ") + kSubdivisionEndNames +
+                      " (docs/benchmarks.md)")
+      ->check(CLI::IsMember(subdivision_end_names()));
   cmd->add_flag("--stats", options->stats, "Print what the render did");
   cmd->add_option("--lod", options->lod, "A scene tree's level of detail: on (a node under a pixel is one patch) or off")
       ->check(CLI::IsMember({"on", "off"}))

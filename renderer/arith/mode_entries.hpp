@@ -12,7 +12,7 @@
   void subdivide_from_double(const ::fb76::ScreenPatch& patch, const ::fb76::PixelWindow& window,           \
                              const ::fb76::DepthClip& clip, std::uint64_t max_visits,                       \
                              ::fb76::SubdivisionCounts& counts, ::fb76::Fp11Errors& errors,                 \
-                             const ::fb76::FragmentSink& emit);                                             \
+                             const ::fb76::FragmentSink& emit, ::fb76::SubdivisionEnd end);                 \
   void subdivide_into_leaves_from_double(const ::fb76::ScreenPatch& patch, const ::fb76::PixelWindow& window, \
                                          const ::fb76::DepthClip& clip, std::uint64_t max_visits,           \
                                          ::fb76::SubdivisionCounts& counts, ::fb76::Fp11Errors& errors,     \

@@ -6,7 +6,7 @@ namespace fb76::FB76_ARITH_NS {
 
 // Defined in subdivision.cpp as compiled for this mode.
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
-               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit);
+               std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit, SubdivisionEnd end);
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                            std::uint64_t max_visits, SubdivisionCounts& counts, const LeafSink& emit);
 
@@ -50,9 +50,10 @@ void counting_errors(Fp11Errors& errors, const Run& run) {
 
 void subdivide_from_double(const ::fb76::ScreenPatch& patch, const PixelWindow& window, const ::fb76::DepthClip& clip,
                            std::uint64_t max_visits, SubdivisionCounts& counts, Fp11Errors& errors,
-                           const ::fb76::FragmentSink& emit) {
+                           const ::fb76::FragmentSink& emit, SubdivisionEnd end) {
   counting_errors(errors, [&] {
-    subdivide(to_mode(patch), window, to_mode(clip), max_visits, counts, [&](const Fragment& f) { emit(to_double(f)); });
+    subdivide(to_mode(patch), window, to_mode(clip), max_visits, counts, [&](const Fragment& f) { emit(to_double(f)); },
+              end);
   });
 }
 

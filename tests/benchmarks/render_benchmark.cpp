@@ -35,14 +35,17 @@ void run_layout(benchmark::State& state, const BandLayout& layout) {
 void TeapotUtahBands(benchmark::State& state) { run_layout(state, BandLayout::utah()); }
 void TeapotSingleBand(benchmark::State& state) { run_layout(state, BandLayout::single_band()); }
 
-// Subdivision and Newton alone, one window for the whole picture, fragments counted only.
+// Subdivision and Newton alone, one window for the whole picture, fragments counted only; ending
+// at pixels (scan:0) or at scanned pieces (scan:1).
 void TeapotSubdivisionOnly(benchmark::State& state) {
+  const SubdivisionEnd end = state.range(0) ? SubdivisionEnd::scan : SubdivisionEnd::pixel;
   const ScreenScene screen(teapot(), 512, 512);
   std::uint64_t fragments = 0;
   for (auto _ : state) {
     SubdivisionCounts counts;
     for (const ScreenPatchEntry& p : screen.patches)
-      subdivide(p.screen, PixelWindow{0, 512, 0, 512}, screen.clip(), counts, [&](const Fragment&) { ++fragments; });
+      subdivide(p.screen, PixelWindow{0, 512, 0, 512}, screen.clip(), default_visits(PixelWindow{0, 512, 0, 512}),
+                counts, [&](const Fragment&) { ++fragments; }, end);
     benchmark::DoNotOptimize(counts.leaves);
   }
   report(state, fragments);
@@ -68,11 +71,13 @@ void TexturedTeapotPyramid(benchmark::State& state) { TexturedTeapot(state, Filt
 void TexturedTeapotPoint(benchmark::State& state) { TexturedTeapot(state, FilterKind::point); }
 
 // The whole job of a scene's picture through the Utah layout (docs/benchmarks.md's table), on
-// the argument's number of host threads (wall time: the CPU time of one thread would miss the
-// others').
+// the first argument's number of host threads (wall time: the CPU time of one thread would miss
+// the others'), with the subdivision ending at pixels (scan:0, the 1976 program) or at scanned
+// pieces (scan:1).
 void Picture(benchmark::State& state, const char* name) {
-  const Scene scene = scene_named(name);
+  Scene scene = scene_named(name);
   const auto threads = static_cast<unsigned>(state.range(0));
+  scene.subdivision = state.range(1) ? SubdivisionEnd::scan : SubdivisionEnd::pixel;
   Memory memory;
   std::uint64_t fragments = 0;
   for (auto _ : state) {
@@ -82,17 +87,21 @@ void Picture(benchmark::State& state, const char* name) {
   report(state, fragments);
 }
 
-BENCHMARK_CAPTURE(Picture, teapot, "teapot.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig2, "fig2-grid.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig3, "fig3-sketch.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig4, "fig4-photo.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig5, "fig5-anamorphic.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig6, "fig6-fourier.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, fig10, "fig10-glazed.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Picture, closeup, "closeup-body.toml")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+void picture_arguments(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"threads", "scan"})->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK_CAPTURE(Picture, teapot, "teapot.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig2, "fig2-grid.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig3, "fig3-sketch.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig4, "fig4-photo.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig5, "fig5-anamorphic.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig6, "fig6-fourier.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, fig10, "fig10-glazed.toml")->Apply(picture_arguments);
+BENCHMARK_CAPTURE(Picture, closeup, "closeup-body.toml")->Apply(picture_arguments);
 BENCHMARK(TeapotUtahBands)->Unit(benchmark::kMillisecond);
 BENCHMARK(TeapotSingleBand)->Unit(benchmark::kMillisecond);
-BENCHMARK(TeapotSubdivisionOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(TeapotSubdivisionOnly)->Arg(0)->Arg(1)->ArgName("scan")->Unit(benchmark::kMillisecond);
 BENCHMARK(TexturedTeapotPyramid)->Unit(benchmark::kMillisecond);
 BENCHMARK(TexturedTeapotPoint)->Unit(benchmark::kMillisecond);
 

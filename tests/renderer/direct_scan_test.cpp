@@ -1,0 +1,113 @@
+// The direct scan (--subdivision scan) against the 1976 subdivision to pixels: the same pixel
+// centres covered by the same patches, at the same surface points, and the same pictures where
+// no texture is filtered; and it scans most of a real picture (else it would save nothing).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "emu/band_scheduler.hpp"
+#include "renderer/scene_reader.hpp"
+#include "renderer/screen_scene.hpp"
+#include "renderer/subdivision.hpp"
+#include "support/scenes.hpp"
+
+namespace fb76 {
+namespace {
+
+using test::fixture;
+
+// Of each (patch, pixel) the subdivision covers, the nearest surface point.
+struct Seen {
+  Real u, v, eye_depth;
+};
+using Coverage = std::map<std::tuple<std::size_t, int, int>, Seen>;
+
+struct Subdivided {
+  Coverage coverage;
+  SubdivisionCounts counts;
+};
+
+Subdivided subdivide_scene(const Scene& scene, SubdivisionEnd end) {
+  const ScreenScene screen(scene, 512, 512);
+  const PixelWindow window{0, 512, 0, 512};
+  Subdivided run;
+  for (std::size_t k = 0; k < screen.patches.size(); ++k)
+    subdivide(screen.patches[k].screen, window, screen.clip(), default_visits(window), run.counts,
+              [&](const Fragment& f) {
+                const auto [at, fresh] = run.coverage.try_emplace({k, f.x, f.y}, Seen{f.u, f.v, f.eye_depth});
+                if (!fresh && f.eye_depth < at->second.eye_depth) at->second = Seen{f.u, f.v, f.eye_depth};
+              },
+              end);
+  return run;
+}
+
+struct Agreement {
+  int only_pixel = 0, only_scan = 0;
+  Real max_uv = 0, max_depth = 0;  // the largest differences where both cover (the depth's relative)
+};
+
+Agreement compare(const Coverage& pixel, const Coverage& scan) {
+  Agreement a;
+  for (const auto& [key, p] : pixel) {
+    const auto s = scan.find(key);
+    if (s == scan.end()) {
+      ++a.only_pixel;
+      continue;
+    }
+    a.max_uv = std::max({a.max_uv, std::abs(p.u - s->second.u), std::abs(p.v - s->second.v)});
+    a.max_depth = std::max(a.max_depth, std::abs(p.eye_depth - s->second.eye_depth) / p.eye_depth);
+  }
+  for (const auto& entry : scan) a.only_scan += !pixel.contains(entry.first);
+  return a;
+}
+
+class DirectScanOnAScene : public testing::TestWithParam<const char*> {};
+
+// Every (patch, pixel) pair either way, at the same point: Newton meets the same goal (10^-9
+// pixel) on the same surface from different starts, so the two points differ by what the goal
+// leaves. Measured (2026-12-15): (u, v) 6.5 x 10^-10 at most, the eye depth 5.5 x 10^-11 of
+// itself (the teapot's silhouettes, where the depth is steepest on screen; a depth code there is
+// 3 x 10^-6 of it); the bounds are three times those.
+TEST_P(DirectScanOnAScene, CoversTheSameCentresAtTheSamePoints) {
+  const Scene scene = read_scene(fixture(std::string("scenes/") + GetParam()));
+  const Subdivided pixel = subdivide_scene(scene, SubdivisionEnd::pixel);
+  const Subdivided scan = subdivide_scene(scene, SubdivisionEnd::scan);
+  const Agreement a = compare(pixel.coverage, scan.coverage);
+  EXPECT_EQ(a.only_pixel, 0);
+  EXPECT_EQ(a.only_scan, 0);
+  EXPECT_LT(a.max_uv, 2e-9);
+  EXPECT_LT(a.max_depth, 2e-10);
+  EXPECT_GT(pixel.coverage.size(), 20000u);
+  // Most of the picture is scanned: far fewer pieces looked at, fewer Newton steps.
+  EXPECT_GT(scan.counts.scanned, 0u);
+  EXPECT_LT(scan.counts.visits * 5, pixel.counts.visits);
+  EXPECT_LT(scan.counts.newton_iterations, pixel.counts.newton_iterations);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, DirectScanOnAScene,
+                         testing::Values("teapot.toml", "closeup-body.toml", "fig5-anamorphic.toml", "fig9b-textured-highlights.toml", "plane-zoneplate.toml"));
+
+// Through the memory, the plain teapot's words are the same either way: the depth test sees the
+// same depths, the shading the same points.
+TEST(DirectScan, ThePlainTeapotsPictureIsTheSame) {
+  Scene scene = read_scene(fixture("scenes/teapot.toml"));
+  Memory memory;
+  const JobResult pixel = run_job(scene, BandLayout::utah(), memory);
+  scene.subdivision = SubdivisionEnd::scan;
+  const JobResult scan = run_job(scene, BandLayout::utah(), memory);
+  EXPECT_EQ(scan.stats.fragments, pixel.stats.fragments);
+  int depth_differs = 0, intensity_differs = 0;
+  for (std::size_t i = 0; i < pixel.film.depth.size(); ++i) {
+    depth_differs += pixel.film.depth[i] != scan.film.depth[i];
+    intensity_differs += pixel.film.intensity[i] != scan.film.intensity[i];
+  }
+  EXPECT_EQ(depth_differs, 0);
+  EXPECT_EQ(intensity_differs, 0);
+  EXPECT_GT(scan.stats.subdivision.scanned, 1000u);
+}
+
+}  // namespace
+}  // namespace fb76

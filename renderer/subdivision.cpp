@@ -377,7 +377,6 @@ constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 1
 // The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
 // bilinear map of their corners, whose W varies by at most kScanWSpread (the image is then that
 // of the projected net to well under a pixel).
-constexpr Real kScanSize = 8;
 constexpr Real kScanFlat = 0.125;
 constexpr Real kScanWSpread = 1.0 / 16;
 constexpr int kBilinearSteps = 4;          // from the middle
@@ -462,7 +461,7 @@ class Subdivider {
       }
       return false;
     }
-    if (scan_ && b.x_max - b.x_min < kScanSize && b.y_max - b.y_min < kScanSize) {
+    if (scan_ && b.x_max - b.x_min < Real(kScanSize) && b.y_max - b.y_min < Real(kScanSize)) {
       counts_.ops += kScannableOps;
       Real flatness;
       if (scannable(piece.net, screen, flatness)) {

@@ -1,7 +1,8 @@
 // Hostile geometry (docs/memory-and-bands.md, "The bound on work"): each scene renders within
 // the stated bound on visits and Newton iterations, stores no non-finite value, and says what
 // it dropped. The pictures are small (64 x 64, one band) so that even a scene at the bound is
-// quick; the bound scales with the picture.
+// quick; the bound scales with the picture. Each runs with the subdivision ending at pixels and
+// with the direct scan.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,14 +59,26 @@ Outcome render(const Scene& scene) {
   return o;
 }
 
-// The bound the renderer promises for this picture, and what it did against it.
+// The bound the renderer promises for this picture, and what it did against it: a leaf has at
+// most kNewtonStarts starts for its one centre, a scanned piece one start for each of at most
+// (kScanSize + 1)^2 centres.
 void expect_within_bound(const Outcome& o) {
   const std::uint64_t bound = visit_pool(kSize, kSize) + kVisitsPerPatch * o.patches;
+  const auto steps = static_cast<std::uint64_t>(kNewtonSteps);
   EXPECT_LE(o.stats.subdivision.visits, bound);
   EXPECT_LE(o.stats.subdivision.newton_iterations,
-            static_cast<std::uint64_t>(kNewtonStarts * kNewtonSteps) * o.stats.subdivision.leaves);
+            steps * (kNewtonStarts * o.stats.subdivision.leaves +
+                     static_cast<std::uint64_t>((kScanSize + 1) * (kScanSize + 1)) * o.stats.subdivision.scanned));
   EXPECT_EQ(o.non_finite, 0);
 }
+
+class HostileGeometry : public testing::TestWithParam<SubdivisionEnd> {
+ protected:
+  Outcome render(Scene scene) const {
+    scene.subdivision = GetParam();
+    return fb76::render(scene);
+  }
+};
 
 Camera perspective_camera() {
   Camera c;
@@ -83,7 +96,7 @@ BezierPatch square_with(int i, int j, Vec3 far_point) {
   return p;
 }
 
-TEST(HostileGeometry, AllSixteenControlPointsEqual) {
+TEST_P(HostileGeometry, AllSixteenControlPointsEqual) {
   BezierPatch point;
   point.p.fill(Vec3(0.01, 0, 0.01));
   const Outcome o = render(test::scene_of(perspective_camera(), {point}));
@@ -91,7 +104,7 @@ TEST(HostileGeometry, AllSixteenControlPointsEqual) {
   EXPECT_EQ(o.stats.subdivision.splits, 0u);
 }
 
-TEST(HostileGeometry, APatchCollapsedToALine) {
+TEST_P(HostileGeometry, APatchCollapsedToALine) {
   BezierPatch line;
   for (int k = 0; k < 16; ++k) line.p[k] = Vec3(-1 + 2 * (k % 4) / 3.0, 0, 0.3);
   const Outcome o = render(test::scene_of(perspective_camera(), {line}));
@@ -99,7 +112,7 @@ TEST(HostileGeometry, APatchCollapsedToALine) {
   EXPECT_EQ(o.stats.subdivision.capped, 0u);
 }
 
-TEST(HostileGeometry, APatchThroughTheEye) {
+TEST_P(HostileGeometry, APatchThroughTheEye) {
   // A plane through the eye point (0, -10, 0), tilted so that it is seen from its near part.
   const BezierPatch p = test::flat_patch(Vec3(-3, -13, -3), Vec3(6, 0, 0), Vec3(0, 6, 1));
   const Outcome o = render(test::scene_of(perspective_camera(), {p}));
@@ -107,7 +120,7 @@ TEST(HostileGeometry, APatchThroughTheEye) {
   EXPECT_EQ(o.stats.subdivision.bounded, 0u);
 }
 
-TEST(HostileGeometry, APatchWhollyBehindTheEye) {
+TEST_P(HostileGeometry, APatchWhollyBehindTheEye) {
   const BezierPatch p = test::flat_patch(Vec3(-1, -20, -1), Vec3(2, 0, 0), Vec3(0, 0, 2));
   const Outcome o = render(test::scene_of(perspective_camera(), {p}));
   expect_within_bound(o);
@@ -115,7 +128,7 @@ TEST(HostileGeometry, APatchWhollyBehindTheEye) {
   EXPECT_LE(o.stats.subdivision.visits, 1u);
 }
 
-TEST(HostileGeometry, APatchSpanningAMillionScreenWidths) {
+TEST_P(HostileGeometry, APatchSpanningAMillionScreenWidths) {
   const Scene scene = test::scene_of(test::pixel_camera(kSize, kSize),
                                      {test::flat_patch(Vec3(-32e6, 0, 0), Vec3(64e6, 0, 0), Vec3(0, kSize, 0))});
   const Outcome o = render(scene);
@@ -125,7 +138,7 @@ TEST(HostileGeometry, APatchSpanningAMillionScreenWidths) {
   EXPECT_EQ(o.stats.fragments_shaded, static_cast<std::uint64_t>(kSize * kSize));
 }
 
-TEST(HostileGeometry, APatchBeyondTheCapIsDroppedAndCounted) {
+TEST_P(HostileGeometry, APatchBeyondTheCapIsDroppedAndCounted) {
   const Scene scene = test::scene_of(test::pixel_camera(kSize, kSize),
                                      {test::flat_patch(Vec3(-32e12, 0, 0), Vec3(64e12, 0, 0), Vec3(0, kSize, 0))});
   const Outcome o = render(scene);
@@ -136,7 +149,7 @@ TEST(HostileGeometry, APatchBeyondTheCapIsDroppedAndCounted) {
 // A control point 10^12 (or 10^30) times farther than the others, which lie at denormal
 // distances from the origin: the surface near it cannot be brought under a pixel in reasonable
 // time, so the bound is what stops the work, and it says so.
-TEST(HostileGeometry, OneControlPointAtTenToTheTwelveAmongDenormals) {
+TEST_P(HostileGeometry, OneControlPointAtTenToTheTwelveAmongDenormals) {
   BezierPatch p;
   const Real tiny = std::numeric_limits<Real>::denorm_min() * 1000;
   for (int k = 0; k < 16; ++k) p.p[k] = Vec3((k % 4) * tiny, (k / 4) * tiny, 0);
@@ -147,7 +160,7 @@ TEST(HostileGeometry, OneControlPointAtTenToTheTwelveAmongDenormals) {
   expect_within_bound(o);
 }
 
-TEST(HostileGeometry, APlaneWithOneControlPointPulledToTenToTheTwelve) {
+TEST_P(HostileGeometry, APlaneWithOneControlPointPulledToTenToTheTwelve) {
   // The fuzzed case: before the bound it took 630 million subdivision steps.
   Camera c = perspective_camera();
   c.eye = Vec3(0, -0.5, 1.2), c.look_at = Vec3(0, 8, 0), c.fov_degrees = 50;
@@ -159,12 +172,12 @@ TEST(HostileGeometry, APlaneWithOneControlPointPulledToTenToTheTwelve) {
   EXPECT_GT(o.stats.fragments_shaded, 0u);  // what the bound allowed is drawn
 }
 
-TEST(HostileGeometry, OneControlPointAtTheEdgeOfDoubleArithmetic) {
+TEST_P(HostileGeometry, OneControlPointAtTheEdgeOfDoubleArithmetic) {
   const Outcome o = render(test::scene_of(perspective_camera(), {square_with(1, 1, Vec3(0, 1e308, 0))}));
   expect_within_bound(o);
 }
 
-TEST(HostileGeometry, ControlPointsBeyondDoubleArithmeticAreAnError) {
+TEST_P(HostileGeometry, ControlPointsBeyondDoubleArithmeticAreAnError) {
   BezierPatch p = square_with(1, 1, Vec3(0, 1e308, 0));
   p.p[10] = Vec3(0, -1e308, 0);  // the eye depths span 2e308: more than a double holds
   const Scene scene = test::scene_of(perspective_camera(), {p});
@@ -182,7 +195,7 @@ TEST(HostileGeometry, ControlPointsBeyondDoubleArithmeticAreAnError) {
 // A hundred thousand patches, each a thirtieth of a pixel across, over the picture (a million
 // take 900 MB of patches and their screen nets: too much for a unit test under AddressSanitizer;
 // the work per patch is the same).
-TEST(HostileGeometry, ManyTinyPatches) {
+TEST_P(HostileGeometry, ManyTinyPatches) {
   std::vector<BezierPatch> patches;
   for (int k = 0; k < 100'000; ++k) {
     const Real x = (k % 320) * 0.2 + 0.49, y = (k / 320) * 0.2 + 0.49;  // every fifth holds a centre
@@ -194,7 +207,7 @@ TEST(HostileGeometry, ManyTinyPatches) {
   EXPECT_GT(o.stats.fragments_shaded, 0u);
 }
 
-TEST(HostileGeometry, TenThousandObjects) {
+TEST_P(HostileGeometry, TenThousandObjects) {
   Scene scene = test::scene_of(test::pixel_camera(kSize, kSize), {});
   scene.objects.clear();
   for (int k = 0; k < 10'000; ++k) {
@@ -208,7 +221,7 @@ TEST(HostileGeometry, TenThousandObjects) {
   EXPECT_GT(o.stats.fragments_shaded, 1000u);
 }
 
-TEST(HostileGeometry, NearAndFarPlanesThatCoincide) {
+TEST_P(HostileGeometry, NearAndFarPlanesThatCoincide) {
   Scene scene = test::scene_of(perspective_camera(), {square_with(0, 0, Vec3(-1, 0, -1))});
   scene.near = 10, scene.far = 10;
   const Outcome o = render(scene);
@@ -216,7 +229,7 @@ TEST(HostileGeometry, NearAndFarPlanesThatCoincide) {
   EXPECT_GT(o.stats.fragments_shaded, 0u);  // the square at eye depth 10 lies in the range
 }
 
-TEST(HostileGeometry, AUserNearIsKeptAndAnAutomaticOneIsExplained) {
+TEST_P(HostileGeometry, AUserNearIsKeptAndAnAutomaticOneIsExplained) {
   Scene scene = test::scene_of(perspective_camera(), {square_with(0, 0, Vec3(-1, 0, -1))});
   scene.near = 1, scene.far = 1e6;
   const DepthRange user = choose_depth_range(scene, ScreenProjection(scene.camera, kSize, kSize));
@@ -230,6 +243,9 @@ TEST(HostileGeometry, AUserNearIsKeptAndAnAutomaticOneIsExplained) {
   EXPECT_LT(automatic.mapping.near, 2);  // the picture's own objects, 10 units away, stay visible
   EXPECT_NE(automatic.note.find("behind the eye"), std::string::npos) << automatic.note;
 }
+
+INSTANTIATE_TEST_SUITE_P(EndingAt, HostileGeometry, testing::Values(SubdivisionEnd::pixel, SubdivisionEnd::scan),
+                         [](const testing::TestParamInfo<SubdivisionEnd>& p) { return subdivision_end_name(p.param); });
 
 }  // namespace
 }  // namespace fb76

@@ -13,6 +13,7 @@ add_library(fb76_renderer
   fp11_float.cpp
   newell_format.cpp
   oiio_texture_filter.cpp
+  orbit_pose.cpp
   render_stats.cpp
   scene_reader.cpp
   scene_descent.cpp

@@ -14,6 +14,7 @@
 #include "emu/commands/threads_option.hpp"
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
+#include "renderer/orbit_pose.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/scene_tree.hpp"
 #include "renderer/surface_texture.hpp"
@@ -35,6 +36,7 @@ struct RenderOptions {
   std::string lod = "on";    // a scene tree's level of detail (docs/hierarchy.md)
   std::string prune = "on";  // a scene tree's pruning (off: for comparison only)
   int orbit_frames = 0;      // render this many frames round the look-at point, reporting the working set
+  std::optional<std::string> orbit_pose;  // the camera of the viewer's orbit (renderer/orbit_pose.hpp)
   unsigned threads = host_threads();
 };
 
@@ -73,7 +75,16 @@ void run_orbit(const RenderOptions& o, const Scene& scene, const BandLayout& lay
   std::cout << "wrote " << o.picture << " (the last frame)\n";
 }
 
+// --orbit-pose, read before any work.
+std::optional<OrbitPose> orbit_pose_of(const RenderOptions& o) {
+  if (!o.orbit_pose) return std::nullopt;
+  const std::optional<OrbitPose> pose = parse_orbit_pose(*o.orbit_pose);
+  if (!pose) throw CommandExit(2, "fb76: --orbit-pose " + *o.orbit_pose + ": " + kOrbitPoseExpected);
+  return pose;
+}
+
 void run_render(const RenderOptions& o) {
+  const std::optional<OrbitPose> pose = orbit_pose_of(o);
   const BandLayout layout = *layout_named(o.layout);
   if (o.dump_band && *o.dump_band >= layout.band_count())
     throw CommandExit(2, "fb76: --dump-band " + std::to_string(*o.dump_band) + ": the layout has bands 0 to " +
@@ -86,6 +97,7 @@ void run_render(const RenderOptions& o) {
   if (!o.arith.empty()) scene.arith = *arithmetic_named(o.arith);
   scene.descent.lod = o.lod == "on";
   scene.descent.prune = o.prune == "on";
+  if (pose) scene.camera = Orbit(scene).camera(*pose);  // as fb76 view --orbit carries it
   if (o.orbit_frames > 0) {
     if (!scene.tree) throw CommandExit(2, "fb76: --orbit-frames needs a scene tree ([models] or [[instance]])");
     return run_orbit(o, scene, layout, outputs);
@@ -180,6 +192,10 @@ void add_render_command(CLI::App& app) {
                   "Render N frames round the look-at point and print each frame's working set (a scene tree)")
       ->check(CLI::Range(1, 100000))
       ->excludes("--dump");
+  cmd->add_option("--orbit-pose", options->orbit_pose,
+                  "AZIMUTH,ELEVATION[,DISTANCE]: the scene's camera orbited about its look-at point as fb76 view "
+                  "--orbit does (degrees, degrees, a multiple of the scene's distance)")
+      ->excludes("--orbit-frames");
   add_threads_option(*cmd, options->threads);
   cmd->callback([options] { run_render(*options); });
 }

@@ -22,6 +22,7 @@ add_executable(fb76_tests
   emu/unibus_test.cpp
   emu/viewer/live_render_test.cpp
   emu/viewer/memory_rows_test.cpp
+  emu/viewer/orbit_render_test.cpp
   emu/viewer/pixel_inspector_test.cpp
   emu/viewer/plane_statistics_test.cpp
   emu/viewer/reference_comparison_test.cpp

@@ -7,6 +7,8 @@ add_library(fb76_view
   input_watch.cpp
   live_render.cpp
   memory_rows.cpp
+  orbit_render.cpp
+  picture_rate.cpp
   pixel_inspector.cpp
   plane_statistics.cpp
   reference_comparison.cpp

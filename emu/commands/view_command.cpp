@@ -14,10 +14,13 @@
 #include "emu/layout_names.hpp"
 #include "emu/run_control.hpp"
 #include "emu/viewer/live_render.hpp"
+#include "emu/viewer/orbit_render.hpp"
+#include "emu/viewer/orbit_session.hpp"
 #include "emu/viewer/viewer_window.hpp"
 #include "emu/viewer/viewport.hpp"
 #include "framebuffer/memory_image.hpp"
 #include "renderer/arithmetic.hpp"
+#include "renderer/scene_reader.hpp"
 
 namespace fb76 {
 
@@ -41,6 +44,12 @@ struct ViewCommandOptions {
   std::optional<std::string> arith;  // of a scene's render; none: the scene's own
   std::optional<std::string> zoom, dock, keys, select, reference, compare;
   bool decimal = false, no_labels = false;
+  // The orbit (emu/viewer/orbit_session.hpp).
+  bool orbit = false;
+  std::optional<std::string> orbit_pose, orbit_step;
+  OrbitPose start;
+  OrbitScript script;
+  unsigned threads = 1;
   ViewerOptions viewer;
   // Parsed and checked against the address map before anything runs.
   std::vector<ByteAddress> watch_addresses;
@@ -111,6 +120,27 @@ int view_scene(ViewCommandOptions& o) {
   return status;
 }
 
+// The orbit: each new camera rendered through the memory on the render thread, the window
+// showing the last finished picture (a memory of its own, into which each is taken).
+int view_orbit(ViewCommandOptions& o) {
+  const BandLayout layout = *layout_named(o.layout.value_or("utah"));
+  Scene scene = read_scene(o.input);
+  for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
+  if (o.arith) scene.arith = *arithmetic_named(*o.arith);
+  Memory machine(layout.memory_words()), shown(layout.memory_words());
+  RunControl control;
+  OrbitRender render(std::move(scene), layout, machine, control, o.threads);
+  OrbitSession session(render, shown, o.start, o.script, std::cout);
+  MemoryInfo info;
+  info.layout = layout;
+  info.contents = MemoryContents::display;
+  if (!o.viewer.view_chosen) o.viewer.view = View::display;
+  render.start();
+  const int status = run_viewer(shown, info, nullptr, nullptr, o.viewer, &session);
+  render.stop();  // closing the window mid-picture ends the job at its next write
+  return status;
+}
+
 // A saved memory image, described by the file beside it or by the command line.
 int view_dump(ViewCommandOptions& o) {
   DumpDescription d = load_dump_description(o.input).value_or(DumpDescription{});
@@ -169,6 +199,43 @@ void parse_addresses(ViewCommandOptions& o) {
   const bool machine = !o.watch.empty() || !o.watch_range.empty() || o.break_at_time || o.pace_1976;
   if (machine && !is_scene(o))
     throw CommandExit(2, "fb76: --watch, --watch-range, --break-at-time and --pace-1976 need a render: give a scene (.toml), not a memory image");
+}
+
+// --orbit-step AZIMUTH[,ELEVATION].
+void parse_orbit_step(ViewCommandOptions& o) {
+  if (!o.orbit_step) return;
+  const std::optional<OrbitPose> step = parse_orbit_pose(*o.orbit_step + (o.orbit_step->find(',') == std::string::npos ? ",0" : ""));
+  if (!step || step->distance != 1)
+    throw CommandExit(2, "fb76: --orbit-step " + *o.orbit_step +
+                             ": expected AZIMUTH[,ELEVATION]: the degrees added after each picture, e.g. 15 or 15,2");
+  o.script.step_azimuth = step->azimuth_degrees;
+  o.script.step_elevation = step->elevation_degrees;
+}
+
+// The orbit renders picture after picture as the camera moves: the machine's stops and paces,
+// the memory image's options and the comparison with one picture do not apply to it.
+void check_orbit(ViewCommandOptions& o) {
+  if (!o.orbit) return;
+  if (!is_scene(o)) throw CommandExit(2, "fb76: --orbit needs a scene (.toml) to render, not a memory image");
+  if (o.orbit_pose) {
+    const std::optional<OrbitPose> pose = parse_orbit_pose(*o.orbit_pose);
+    if (!pose) throw CommandExit(2, "fb76: --orbit-pose " + *o.orbit_pose + ": " + kOrbitPoseExpected);
+    o.start = *pose;
+  }
+  parse_orbit_step(o);
+  const std::pair<bool, const char*> refused[] = {
+      {o.paused, "--paused"}, {o.pause_at_write.has_value(), "--pause-at-write"}, {o.speed > 0, "--speed"},
+      {!o.watch.empty(), "--watch"}, {!o.watch_range.empty(), "--watch-range"},
+      {o.break_at_time.has_value(), "--break-at-time"}, {o.pace_1976.has_value(), "--pace-1976"},
+      {!o.deposit.empty(), "--deposit"}, {o.viewer.after_reloads > 0, "--after-reloads"},
+      {o.reference.has_value(), "--reference"}, {o.viewer.when == ScreenshotWhen::when_paused, "--when-paused"}};
+  for (const auto& [given, name] : refused)
+    if (given)
+      throw CommandExit(2, std::string("fb76: ") + name + " does not apply to --orbit, which renders picture after "
+                                                           "picture as the camera moves");
+  if (!o.viewer.screenshot.empty() && o.viewer.when != ScreenshotWhen::after_frames && o.script.steps == 0)
+    throw CommandExit(2, "fb76: --screenshot with --orbit is taken when a scripted orbit is done: add --orbit-steps N, "
+                         "or use --after-frames N");
 }
 
 // Options that cannot be met together: the window would wait for ever, or nothing would use them.
@@ -235,7 +302,8 @@ void window_options(ViewCommandOptions& o) {
 }
 
 void run_view(ViewCommandOptions& o) {
-  reject_contradictions(o);
+  check_orbit(o);
+  if (!o.orbit) reject_contradictions(o);
   if (const BandLayout layout = layout_of(o); o.band && *o.band >= layout.band_count())
     throw CommandExit(2, "fb76: --band " + std::to_string(*o.band) + ": the layout has bands 0 to " +
                              std::to_string(layout.band_count() - 1));
@@ -250,7 +318,8 @@ void run_view(ViewCommandOptions& o) {
   if (o.cursor) v.cursor = parse_pair(*o.cursor, ',', "--cursor");
   if (!v.screenshot.empty() && v.when == ScreenshotWhen::never) v.when = ScreenshotWhen::when_done;
   v.title = "fb76: " + o.input;
-  const int status = is_scene(o) ? view_scene(o) : view_dump(o);
+  if (o.orbit) v.title += " (orbit)";
+  const int status = o.orbit ? view_orbit(o) : is_scene(o) ? view_scene(o) : view_dump(o);
   if (status != 0) throw CommandExit(status, "");
 }
 
@@ -326,6 +395,28 @@ void add_view_command(CLI::App& app) {
       ->needs("--screenshot");
   cmd->add_option("--after-reloads", o->viewer.after_reloads, "With --screenshot: wait for N reloads of the scene first")
       ->check(CLI::PositiveNumber)->needs("--screenshot");
+  auto* orbit = cmd->add_flag("--orbit", o->orbit,
+                               "Orbit the scene's camera: left-drag turns it about the look-at point, the wheel dollies; "
+                               "each new camera is rendered through the memory and shown");
+  cmd->add_option("--orbit-pose", o->orbit_pose,
+                  "With --orbit: start at AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, a multiple of the scene's "
+                  "distance), as fb76 render --orbit-pose")
+      ->needs(orbit);
+  auto* steps = cmd->add_option("--orbit-steps", o->script.steps,
+                                "With --orbit: a scripted orbit of N pictures, a step after each, then print the rate "
+                                "and close")
+                    ->check(CLI::Range(1, 1000000))
+                    ->needs(orbit);
+  cmd->add_option("--orbit-step", o->orbit_step,
+                  "With --orbit-steps: AZIMUTH[,ELEVATION], the degrees added after each picture (default 10)")
+      ->needs(steps);
+  cmd->add_option("--orbit-out", o->script.out,
+                  "With --orbit-steps: write each picture into this folder as orbit-NNNN.png")
+      ->check(CLI::ExistingDirectory)
+      ->needs(steps);
+  cmd->add_option("--threads", o->threads, "With --orbit: host threads that subdivide the patches (default 1)")
+      ->check(CLI::Range(1u, 256u))
+      ->needs(orbit);
   cmd->callback([o, after] {
     if (after->count() > 0) o->viewer.when = ScreenshotWhen::after_frames;
     run_view(*o);

@@ -8,6 +8,7 @@ add_library(fb76_view
   live_render.cpp
   memory_rows.cpp
   orbit_render.cpp
+  orbit_session.cpp
   picture_rate.cpp
   pixel_inspector.cpp
   plane_statistics.cpp

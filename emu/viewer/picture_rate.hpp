@@ -17,6 +17,8 @@ class PictureRate {
   std::optional<double> per_second() const;
   // The span the rate is over, in seconds.
   double span() const { return times_.size() < 2 ? 0 : times_.back() - times_.front(); }
+  // When the last picture was shown (0 before the first).
+  double last() const { return times_.empty() ? 0 : times_.back(); }
 
  private:
   std::deque<double> times_;

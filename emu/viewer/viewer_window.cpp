@@ -65,13 +65,15 @@ struct FrameKey {
   std::uint64_t writes, stop_sequence;
   int band;
   std::int64_t patch;
+  std::uint64_t orbit_picture;  // the orbit's picture shown (0 without an orbit)
   bool operator==(const FrameKey&) const = default;
 };
 
 class ViewerWindow {
  public:
-  ViewerWindow(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options)
-      : memory_(memory), info_(std::move(info)), control_(control), live_(live), options_(options),
+  ViewerWindow(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options,
+               OrbitSession* orbit)
+      : memory_(memory), info_(std::move(info)), control_(control), live_(live), orbit_(orbit), options_(options),
         view_(options.view), settings_(options.settings), panel_(options.panel), panel_left_(options.panel_left),
         markers_(options.markers), help_(options.help), labels_(options.labels), base_(options.base),
         compare_(options.compare), selection_(options.select), memory_window_(options.memory_at, options.follow_inspector) {}
@@ -100,6 +102,9 @@ class ViewerWindow {
   void draw_pinned_and_selection(const Placement& p);
   void draw_panel(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
   void draw_view_section();
+  void draw_orbit_section();
+  void take_orbit_picture();
+  void orbit_drawn();
   void draw_statistics();
   void draw_reload_error();
   void draw_memory_window(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
@@ -132,6 +137,7 @@ class ViewerWindow {
   MemoryInfo info_;
   RunControl* control_;
   LiveRender* live_;
+  OrbitSession* orbit_;
   const ViewerOptions& options_;
   GLFWwindow* window_ = nullptr;
   GLuint texture_ = 0;
@@ -258,8 +264,10 @@ int ViewerWindow::run() {
     std::cerr << "fb76: cannot open a window on this display\n";
     return 1;
   }
+  if (orbit_) orbit_->start(now_seconds());  // the first camera, once there is a window to show it
   while (!glfwWindowShouldClose(window_) && !close_) {
     watch_inputs();
+    take_orbit_picture();
     const RunControl::Snapshot s = machine();
     print_end(s);
     // A scripted screenshot or keys draw every frame until done (the window closes then).
@@ -275,7 +283,7 @@ int ViewerWindow::run() {
 }
 
 FrameKey ViewerWindow::key_of(const RunControl::Snapshot& s) const {
-  return {s.state, s.halted, s.writes, s.stop.sequence, s.band, s.patch};
+  return {s.state, s.halted, s.writes, s.stop.sequence, s.band, s.patch, orbit_ ? orbit_->shown_number() : 0};
 }
 
 // Idle when nothing changes: block until an event (input, the window, a halt or the end of the
@@ -347,7 +355,9 @@ bool ViewerWindow::scripted_shot_due(const RunControl::Snapshot& s) const {
   switch (options_.when) {
     case ScreenshotWhen::never: return false;
     case ScreenshotWhen::after_frames: return frames_ + 1 >= options_.after_frames;
-    case ScreenshotWhen::when_done: return s.state == RunState::finished || s.state == RunState::stopped || s.state == RunState::failed;
+    case ScreenshotWhen::when_done:
+      if (orbit_) return orbit_->last_picture_taken();
+      return s.state == RunState::finished || s.state == RunState::stopped || s.state == RunState::failed;
     case ScreenshotWhen::when_paused: return s.state == RunState::paused && s.halted;
   }
   return false;
@@ -419,6 +429,7 @@ void ViewerWindow::frame(const RunControl::Snapshot& s) {
     finish_scripted_shot(looked);
   }
   glfwSwapBuffers(window_);
+  orbit_drawn();
   ++frames_;
   if (options_.print_frames) std::cout << "frame " << frames_ << std::endl;
   scripted_keys();
@@ -602,8 +613,10 @@ void ViewerWindow::draw_panel(const RunControl::Snapshot& s, const std::optional
   draw_view_section();
 
   ImGui::Separator();
-  ImGui::TextUnformatted("Machine");
-  if (info_.live && control_) {
+  ImGui::TextUnformatted(orbit_ ? "Orbit (drag: orbit, wheel: dolly)" : "Machine");
+  if (orbit_) {
+    draw_orbit_section();
+  } else if (info_.live && control_) {
     machine_.draw(s, *control_, map());
   } else {
     ImGui::Text("memory image: %s", info_.contents == MemoryContents::display ? "display picture" : "band planes");
@@ -950,17 +963,54 @@ void ViewerWindow::follow_drag() {
   glfwGetCursorPos(window_, &x, &y);
   if (!dragged_ && std::abs(x - drag_x_) + std::abs(y - drag_y_) < 3) return;
   dragged_ = true;
+  if (orbit_) {  // the orbit turns the camera instead of panning
+    orbit_->drag(x - drag_x_, y - drag_y_);
+    drag_x_ = x, drag_y_ = y;
+    return;
+  }
   const double scale = fb_ratio();
   pan_x_ += static_cast<int>(std::lround((x - drag_x_) * scale));
   pan_y_ += static_cast<int>(std::lround((y - drag_y_) * scale));
   drag_x_ = x, drag_y_ = y;
 }
 
-void ViewerWindow::on_scroll(double dy) { zoom_to(dy > 0 ? zoom_in(zoom_) : zoom_out(zoom_)); }
+// The wheel zooms; in the orbit it dollies the camera (+ and - still zoom).
+void ViewerWindow::on_scroll(double dy) {
+  if (orbit_) return orbit_->dolly(dy);
+  zoom_to(dy > 0 ? zoom_in(zoom_) : zoom_out(zoom_));
+}
+
+// A newer finished picture of the orbit into the memory shown (the next frame draws it).
+// A scripted orbit ends with status 1 when a picture fails to render or to be written.
+void ViewerWindow::take_orbit_picture() {
+  if (!orbit_) return;
+  try {
+    orbit_->take_picture(now_seconds());
+  } catch (const std::exception& e) {
+    std::cerr << "fb76: " << e.what() << std::endl;
+    status_ = 1, close_ = true;
+  }
+  if (const std::string e = orbit_->render().error(); orbit_->scripted() && !e.empty()) {
+    std::cerr << "fb76: the orbit's render failed: " << e << std::endl;
+    status_ = 1, close_ = true;
+  }
+}
+
+// After a frame's swap: a scripted orbit whose last picture is now on the screen is over.
+void ViewerWindow::orbit_drawn() {
+  if (!orbit_) return;
+  orbit_->drawn(now_seconds());
+  if (orbit_->finished()) close_ = true;
+}
+
+void ViewerWindow::draw_orbit_section() {
+  for (const std::string& line : orbit_->panel_lines(now_seconds())) ImGui::TextWrapped("%s", line.c_str());
+}
 
 }  // namespace
 
-int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options) {
+int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options,
+               OrbitSession* orbit) {
   glfwSetErrorCallback([](int code, const char* text) {
     std::cerr << "fb76: GLFW error 0x" << std::hex << code << std::dec << ": " << text << '\n';
   });
@@ -970,11 +1020,13 @@ int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender*
   }
   // A halt or the end of the render wakes the window from its wait for events.
   if (control) control->set_on_halt([] { glfwPostEmptyEvent(); });
+  if (orbit) orbit->render().set_on_picture([] { glfwPostEmptyEvent(); });  // a finished picture
   int status;
   {
-    ViewerWindow window(memory, std::move(info), control, live, options);
+    ViewerWindow window(memory, std::move(info), control, live, options, orbit);
     status = window.run();
   }
+  if (orbit) orbit->render().set_on_picture(nullptr);
   if (control) control->set_on_halt(nullptr);
   glfwTerminate();
   return status;

@@ -12,6 +12,7 @@
 
 #include "emu/run_control.hpp"
 #include "emu/viewer/live_render.hpp"
+#include "emu/viewer/orbit_session.hpp"
 #include "emu/viewer/pixel_inspector.hpp"
 #include "emu/viewer/plane_statistics.hpp"
 #include "emu/viewer/reference_comparison.hpp"
@@ -76,9 +77,12 @@ std::optional<int> key_named(const std::string& name);
 // True when an X11 or Wayland display is named in the environment.
 bool display_available();
 
-// Runs the window until it is closed (or the scripted screenshot is taken). `live`: the render
-// being shown, to reload (nullptr for a memory image). Returns the exit status: 0, or 1 when the
-// window could not be opened or a screenshot not written.
-int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options);
+// Runs the window until it is closed (or the scripted screenshot is taken, or a scripted orbit
+// is over). `live`: the render being shown, to reload (nullptr for a memory image). `orbit`:
+// the orbit (then `memory` is the one its finished pictures are taken into, and a left drag
+// orbits, the wheel dollies). Returns the exit status: 0, or 1 when the window could not be
+// opened, a screenshot or an orbit's picture not written.
+int run_viewer(Memory& memory, MemoryInfo info, RunControl* control, LiveRender* live, const ViewerOptions& options,
+               OrbitSession* orbit = nullptr);
 
 }  // namespace fb76

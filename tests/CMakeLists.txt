@@ -22,7 +22,6 @@ add_executable(fb76_tests
   emu/unibus_test.cpp
   emu/viewer/live_render_test.cpp
   emu/viewer/memory_rows_test.cpp
-  emu/viewer/orbit_render_test.cpp
   emu/viewer/pixel_inspector_test.cpp
   emu/viewer/plane_statistics_test.cpp
   emu/viewer/reference_comparison_test.cpp
@@ -73,15 +72,16 @@ add_dependencies(fb76_tests fb76)
 gtest_discover_tests(fb76_tests DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The tests whose code runs on more than one thread (the render thread under the viewer's run
-# control, the memory read while written, the patches subdivided in parallel). They carry the label `threads`: the ThreadSanitizer
+# control, the orbit's render thread, the memory read while written, the patches subdivided in parallel). They carry the label `threads`: the ThreadSanitizer
 # leg builds and runs only these and the viewer's window tests (./fb76.sh test tsan), since a
 # data race can only show where threads run.
 add_executable(fb76_thread_tests
   emu/parallel_render_test.cpp
   emu/run_control_test.cpp
+  emu/viewer/orbit_render_test.cpp
   framebuffer/memory_test.cpp)
 target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main)
+target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_view fb76_warnings GTest::gtest_main)
 target_compile_definitions(fb76_thread_tests PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fb76_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
@@ -96,7 +96,8 @@ target_compile_definitions(fb76_bench PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_
 # llvmpipe, tests/support/with_xvfb.sh), side by side with the other tests. In CI they must run:
 # a missing Xvfb fails the configuration there.
 if(FB76_VIEWER)
-  add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp support/reference_tracer.cpp)
+  add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp emu/viewer/orbit_window_test.cpp
+                                  support/reference_tracer.cpp)
   target_include_directories(fb76_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fb76_viewer_tests PRIVATE fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO)
   target_compile_definitions(fb76_viewer_tests PRIVATE

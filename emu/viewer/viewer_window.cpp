@@ -104,7 +104,7 @@ class ViewerWindow {
   void draw_view_section();
   void draw_orbit_section();
   void take_orbit_picture();
-  void orbit_drawn();
+  void orbit_drawn(double frame_began);
   void draw_statistics();
   void draw_reload_error();
   void draw_memory_window(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
@@ -387,6 +387,7 @@ void ViewerWindow::shown_picture() {
 // `s` is read before the memory: when it says paused or finished, the words cannot change while
 // this frame maps them, so a screenshot equals the memory at that moment.
 void ViewerWindow::frame(const RunControl::Snapshot& s) {
+  const double began = now_seconds();
   drawn_ = key_of(s);
   const bool scripted_shot = scripted_shot_due(s);
   if (info_.live && s.state == RunState::finished) {
@@ -429,7 +430,7 @@ void ViewerWindow::frame(const RunControl::Snapshot& s) {
     finish_scripted_shot(looked);
   }
   glfwSwapBuffers(window_);
-  orbit_drawn();
+  orbit_drawn(began);
   ++frames_;
   if (options_.print_frames) std::cout << "frame " << frames_ << std::endl;
   scripted_keys();
@@ -997,9 +998,10 @@ void ViewerWindow::take_orbit_picture() {
 }
 
 // After a frame's swap: a scripted orbit whose last picture is now on the screen is over.
-void ViewerWindow::orbit_drawn() {
+void ViewerWindow::orbit_drawn(double frame_began) {
   if (!orbit_) return;
-  orbit_->drawn(now_seconds());
+  const double now = now_seconds();
+  orbit_->drawn(now, now - frame_began);
   if (orbit_->finished()) close_ = true;
 }
 

@@ -5,11 +5,13 @@
 
 #include <chrono>
 #include <cstdint>
+#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "emu/band_scheduler.hpp"
 #include "emu/viewer/orbit_render.hpp"
+#include "emu/viewer/orbit_session.hpp"
 #include "emu/viewer/picture_rate.hpp"
 #include "renderer/scene_reader.hpp"
 #include "support/scenes.hpp"
@@ -98,6 +100,69 @@ TEST(OrbitRender, IdleWithNothingAskedAndStopsCleanly) {
   orbit.request({10, 0, 1});
   orbit.stop();  // mid-picture: ends at the next write
   EXPECT_EQ(orbit.latest(), nullptr);
+}
+
+// Takes pictures into the shown memory until `done` (polled: fails after a minute).
+template <typename Done>
+bool take_until(OrbitSession& session, Done done) {
+  return wait_for([&] {
+    session.take_picture(1);
+    return done();
+  });
+}
+
+TEST(OrbitSession, ADragTurnsAndTheWheelDolliesWithinTheLimits) {
+  const BandLayout layout = BandLayout::utah();
+  Memory machine(layout.memory_words()), shown(layout.memory_words());
+  RunControl control;
+  OrbitRender render(teapot(), layout, machine, control);
+  std::ostringstream log;
+  OrbitSession session(render, shown, {}, {}, log);
+  render.start();
+  session.start(0);
+  ASSERT_TRUE(take_until(session, [&] { return session.shown_number() == 1; }));
+  EXPECT_TRUE(words(shown) == render.latest()->words);
+  EXPECT_FALSE(session.take_picture(2));  // nothing newer
+
+  session.drag(10, -5);  // right and up: the camera turns left and comes down
+  EXPECT_EQ(session.pose(), (OrbitPose{-10 * OrbitSession::kDegreesPerPixel, -5 * OrbitSession::kDegreesPerPixel, 1}));
+  session.drag(0, -1e6);  // far past the pole
+  EXPECT_NEAR(render.orbit().start_elevation_degrees() + session.pose().elevation_degrees,
+              -90 + Orbit::kPoleMarginDegrees, 1e-9);
+  session.dolly(1000);  // in, through the look-at point if it could
+  EXPECT_EQ(session.pose().distance, render.orbit().min_distance());
+  ASSERT_TRUE(take_until(session, [&] { return !render.rendering() && session.shown_number() >= 2; }));
+  EXPECT_EQ(render.latest()->pose, session.pose());
+  EXPECT_TRUE(words(shown) == render.latest()->words);
+  EXPECT_TRUE(log.str().empty());  // the interactive orbit prints nothing
+}
+
+TEST(OrbitSession, AScriptedOrbitStepsAfterEachPictureAndPrintsItsRate) {
+  const BandLayout layout = BandLayout::utah();
+  Memory machine(layout.memory_words()), shown(layout.memory_words());
+  RunControl control;
+  OrbitRender render(teapot(), layout, machine, control);
+  std::ostringstream log;
+  OrbitScript script;
+  script.steps = 3;
+  script.step_azimuth = 30;
+  OrbitSession session(render, shown, {5, 0, 1}, script, log);
+  render.start();
+  session.start(0);
+  session.drag(100, 100);  // a scripted orbit is not steered
+  EXPECT_EQ(session.pose(), (OrbitPose{5, 0, 1}));
+  ASSERT_TRUE(take_until(session, [&] { return session.last_picture_taken(); }));
+  EXPECT_EQ(render.latest()->pose, (OrbitPose{65, 0, 1}));
+  EXPECT_EQ(render.latest()->number, 3u);
+  EXPECT_FALSE(session.finished());  // not until the window has drawn it
+  session.drawn(4, 0.01);
+  EXPECT_TRUE(session.finished());
+  ASSERT_TRUE(session.measured_rate());
+  EXPECT_DOUBLE_EQ(*session.measured_rate(), 3.0 / 4);
+  EXPECT_NE(log.str().find("orbit 0: --orbit-pose 5,0,1\norbit 1: --orbit-pose 35,0,1\norbit 2: --orbit-pose 65,0,1\n"),
+            std::string::npos)
+      << log.str();
+  EXPECT_NE(log.str().find("fb76: orbit: 3 pictures in 4.000 s: 0.75 pictures per second"), std::string::npos) << log.str();
 }
 
 TEST(PictureRate, CountsThePicturesOfTheLastSecond) {

@@ -126,7 +126,9 @@ std::vector<std::string> OrbitSession::panel_lines(double now) const {
   lines.push_back("pictures " + std::to_string(shown_number()) + ", stopped for a newer camera " +
                   std::to_string(render_.superseded()));
   if (scripted()) lines.push_back("scripted: picture " + std::to_string(taken_) + " of " + std::to_string(script_.steps));
-  lines.push_back(render_.rendering() ? "rendering the newest camera" : "idle: drag to orbit, scroll to dolly");
+  lines.push_back(render_.rendering() ? "rendering the newest camera"
+                  : scripted()        ? "idle"
+                                      : "idle: drag to orbit, scroll to dolly");
   if (const std::string e = render_.error(); !e.empty()) lines.push_back("the render failed: " + e);
   return lines;
 }

@@ -16,6 +16,7 @@ inline constexpr KeyHelp kViewerKeys[] = {
     {"+ / -, scroll", "zoom in / out about the cursor: 1/4, 1/2, 1, 2 ... 32 (nearest neighbour)"},
     {"0", "zoom to fit and recentre"},
     {"drag", "pan"},
+    {"--orbit: drag, scroll", "orbit the camera about the look-at point; dolly it"},
     {"right-drag, Shift-drag", "a rectangle for the statistics (right click clears it)"},
     {"click", "pin the inspector to a pixel (a yellow square marks it)"},
     {"arrows", "move the pinned pixel by one"},

@@ -84,9 +84,9 @@ void OrbitSession::write_picture(const OrbitPicture& picture, int step) {
   log_ << " " << path.string();
 }
 
-void OrbitSession::drawn(double now, double frame_seconds) {
-  frame_seconds_ = frame_seconds;
-  frame_total_ += frame_seconds, ++frames_;
+void OrbitSession::drawn(double now, double frame_seconds, double frame_cpu_seconds) {
+  frame_seconds_ = frame_seconds, frame_cpu_seconds_ = frame_cpu_seconds;
+  frame_total_ += frame_seconds, frame_cpu_total_ += frame_cpu_seconds, ++frames_;
   if (!last_picture_taken() || finished_) return;
   finished_ = true;
   print_rate(now);
@@ -99,7 +99,8 @@ void OrbitSession::print_rate(double now) {
        << printed("%.2f", *measured_rate_) << " pictures per second, the window's drawing included (the job "
        << printed("%.1f", 1000 * host_total_ / script_.steps) << " ms a picture on the host; the 1976 machine "
        << format_duration(emulated_total_ / script_.steps) << " a picture; the window "
-       << printed("%.1f", 1000 * frame_total_ / std::max(1, frames_)) << " ms a frame, " << frames_ << " frames)"
+       << printed("%.1f", 1000 * frame_total_ / std::max(1, frames_)) << " ms a frame, "
+       << printed("%.1f", 1000 * frame_cpu_total_ / std::max(1, frames_)) << " ms of it on a CPU, " << frames_ << " frames)"
        << std::endl;
 }
 
@@ -121,7 +122,8 @@ std::vector<std::string> OrbitSession::panel_lines(double now) const {
   if (shown_) {
     lines.push_back("1976 time per picture " + format_duration(shown_->emulated_seconds));
     lines.push_back("host time of the job " + printed("%.1f", 1000 * shown_->host_seconds) + " ms, of the window's frame " +
-                    printed("%.1f", 1000 * frame_seconds_) + " ms");
+                    printed("%.1f", 1000 * frame_seconds_) + " ms (" + printed("%.1f", 1000 * frame_cpu_seconds_) +
+                    " ms CPU)");
   }
   lines.push_back("pictures " + std::to_string(shown_number()) + ", stopped for a newer camera " +
                   std::to_string(render_.superseded()));

@@ -50,8 +50,9 @@ class OrbitSession {
   // Takes a newer finished picture into the shown memory, if there is one (and, scripted, asks
   // for the next step and writes the picture). True when it did.
   bool take_picture(double now);
-  // The window has drawn a frame with the shown picture, ending at `now`, in `frame_seconds`.
-  void drawn(double now, double frame_seconds);
+  // The window has drawn a frame with the shown picture, ending at `now`, in `frame_seconds`
+  // (wall time) of which `frame_cpu_seconds` on a CPU.
+  void drawn(double now, double frame_seconds, double frame_cpu_seconds = 0);
   std::uint64_t shown_number() const { return shown_ ? shown_->number : 0; }
   // A scripted orbit whose last picture is in the shown memory (the frame drawing it is next).
   bool last_picture_taken() const { return scripted() && taken_ >= script_.steps; }
@@ -81,7 +82,8 @@ class OrbitSession {
   double emulated_total_ = 0;   // of the scripted pictures, for their mean
   double host_total_ = 0;
   double frame_seconds_ = 0;    // the window's last frame
-  double frame_total_ = 0;      // of the frames drawn in a scripted orbit
+  double frame_cpu_seconds_ = 0;
+  double frame_total_ = 0, frame_cpu_total_ = 0;  // of the frames drawn
   int frames_ = 0;
   bool finished_ = false;
   std::optional<double> measured_rate_;

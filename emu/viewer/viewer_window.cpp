@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 
 #include "emu/dump_description.hpp"
@@ -104,7 +105,7 @@ class ViewerWindow {
   void draw_view_section();
   void draw_orbit_section();
   void take_orbit_picture();
-  void orbit_drawn(double frame_began);
+  void orbit_drawn(double frame_began, double frame_began_cpu);
   void draw_statistics();
   void draw_reload_error();
   void draw_memory_window(const RunControl::Snapshot& s, const std::optional<Inspection>& inspection);
@@ -259,6 +260,13 @@ double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The CPU time of the calling thread: what a frame costs the window, whatever the load.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 int ViewerWindow::run() {
   if (!open()) {
     std::cerr << "fb76: cannot open a window on this display\n";
@@ -387,7 +395,7 @@ void ViewerWindow::shown_picture() {
 // `s` is read before the memory: when it says paused or finished, the words cannot change while
 // this frame maps them, so a screenshot equals the memory at that moment.
 void ViewerWindow::frame(const RunControl::Snapshot& s) {
-  const double began = now_seconds();
+  const double began = now_seconds(), began_cpu = thread_cpu_seconds();
   drawn_ = key_of(s);
   const bool scripted_shot = scripted_shot_due(s);
   if (info_.live && s.state == RunState::finished) {
@@ -430,7 +438,7 @@ void ViewerWindow::frame(const RunControl::Snapshot& s) {
     finish_scripted_shot(looked);
   }
   glfwSwapBuffers(window_);
-  orbit_drawn(began);
+  orbit_drawn(began, began_cpu);
   ++frames_;
   if (options_.print_frames) std::cout << "frame " << frames_ << std::endl;
   scripted_keys();
@@ -998,10 +1006,10 @@ void ViewerWindow::take_orbit_picture() {
 }
 
 // After a frame's swap: a scripted orbit whose last picture is now on the screen is over.
-void ViewerWindow::orbit_drawn(double frame_began) {
+void ViewerWindow::orbit_drawn(double frame_began, double frame_began_cpu) {
   if (!orbit_) return;
   const double now = now_seconds();
-  orbit_->drawn(now, now - frame_began);
+  orbit_->drawn(now, now - frame_began, thread_cpu_seconds() - frame_began_cpu);
   if (orbit_->finished()) close_ = true;
 }
 

@@ -479,13 +479,15 @@ long long cpu_nanoseconds(pid_t pid) {
 }
 
 // An idle window blocks on events: over three seconds it draws no frame and takes under 1 % of
-// a core, for a render held paused and for a memory image.
+// a core, for a render held paused, for a memory image, and for an orbit whose camera rests
+// (its render thread waits for a camera once the first picture is made).
 TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
   const auto dump = known_display_dump(dir.path());
   const std::vector<std::vector<std::string>> runs = {
       {"view", scene(), "--paused", "--print-frames", "--window", "500x400"},
-      {"view", dump.string(), "--print-frames", "--window", "500x400"}};
-  // Both at once, over the same three seconds.
+      {"view", dump.string(), "--print-frames", "--window", "500x400"},
+      {"view", scene(), "--orbit", "--print-frames", "--window", "500x400"}};
+  // All at once, over the same three seconds.
   std::vector<std::unique_ptr<test::StartedProgram>> programs;
   std::vector<std::filesystem::path> logs;
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -497,9 +499,11 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
   // Start-up is over once a whole second passes without a frame (the window's first events,
   // the render thread's halt at its first write, come when a loaded machine gets to them).
   for (int k = 0, settled = 0; k < 60 && settled < 1; ++k) {
-    const int a = frames_in(logs[0]), b = frames_in(logs[1]);
+    std::vector<int> counts;
+    for (const auto& log : logs) counts.push_back(frames_in(log));
     std::this_thread::sleep_for(std::chrono::seconds(1));
-    settled = a == frames_in(logs[0]) && b == frames_in(logs[1]);
+    settled = 1;
+    for (std::size_t j = 0; j < logs.size(); ++j) settled &= counts[j] == frames_in(logs[j]);
   }
   std::vector<int> frames;
   std::vector<long long> before;
@@ -508,7 +512,7 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
     before.push_back(cpu_nanoseconds(programs[k]->pid()));
   }
   std::this_thread::sleep_for(std::chrono::seconds(3));
-  // Both read before either window closes: a closing window moves the focus, an event for the other.
+  // All read before any window closes: a closing window moves the focus, an event for the others.
   std::vector<long long> used;
   for (std::size_t k = 0; k < runs.size(); ++k) used.push_back(cpu_nanoseconds(programs[k]->pid()) - before[k]);
   for (std::size_t k = 0; k < runs.size(); ++k) {

@@ -45,6 +45,7 @@ add_executable(fb76_tests
   renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
+  renderer/orbit_pose_test.cpp
   renderer/scene_reader_test.cpp
   renderer/scene_tree_test.cpp
   renderer/shading_in_test.cpp
@@ -72,15 +73,16 @@ add_dependencies(fb76_tests fb76)
 gtest_discover_tests(fb76_tests DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The tests whose code runs on more than one thread (the render thread under the viewer's run
-# control, the memory read while written, the patches subdivided in parallel). They carry the label `threads`: the ThreadSanitizer
+# control, the orbit's render thread, the memory read while written, the patches subdivided in parallel). They carry the label `threads`: the ThreadSanitizer
 # leg builds and runs only these and the viewer's window tests (./fb76.sh test tsan), since a
 # data race can only show where threads run.
 add_executable(fb76_thread_tests
   emu/parallel_render_test.cpp
   emu/run_control_test.cpp
+  emu/viewer/orbit_render_test.cpp
   framebuffer/memory_test.cpp)
 target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_warnings GTest::gtest_main)
+target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_view fb76_warnings GTest::gtest_main)
 target_compile_definitions(fb76_thread_tests PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fb76_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
@@ -95,7 +97,8 @@ target_compile_definitions(fb76_bench PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_
 # llvmpipe, tests/support/with_xvfb.sh), side by side with the other tests. In CI they must run:
 # a missing Xvfb fails the configuration there.
 if(FB76_VIEWER)
-  add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp support/reference_tracer.cpp)
+  add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp emu/viewer/orbit_window_test.cpp
+                                  support/reference_tracer.cpp)
   target_include_directories(fb76_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fb76_viewer_tests PRIVATE fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO)
   target_compile_definitions(fb76_viewer_tests PRIVATE

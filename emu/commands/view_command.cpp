@@ -42,6 +42,7 @@ struct ViewCommandOptions {
   std::optional<int> pace_1976;
   std::optional<std::string> memory;
   std::optional<std::string> arith;  // of a scene's render; none: the scene's own
+  std::optional<std::string> subdivision;  // likewise
   std::optional<std::string> zoom, dock, keys, select, reference, compare;
   bool decimal = false, no_labels = false;
   // The orbit (emu/viewer/orbit_session.hpp).
@@ -94,13 +95,19 @@ std::optional<ReferencePicture> reference_of(const ViewCommandOptions& o, const 
   }
 }
 
+RenderOverrides overrides_of(const ViewCommandOptions& o) {
+  RenderOverrides r;
+  if (o.arith) r.arith = *arithmetic_named(*o.arith);
+  if (o.subdivision) r.subdivision = *subdivision_end_named(*o.subdivision);
+  return r;
+}
+
 // A render on a worker thread, shown live, reloaded when its files change.
 int view_scene(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(o.layout.value_or("utah"));
   Memory memory(layout.memory_words());
   RunControl control;
-  LiveRender live(o.input, layout, memory, control,
-                  o.arith ? arithmetic_named(*o.arith) : std::optional<Arithmetic>{});
+  LiveRender live(o.input, layout, memory, control, overrides_of(o));
   const std::optional<ReferencePicture> reference = reference_of(o, layout);
   apply_machine_options(o, control);
 
@@ -126,7 +133,7 @@ int view_orbit(ViewCommandOptions& o) {
   const BandLayout layout = *layout_named(o.layout.value_or("utah"));
   Scene scene = read_scene(o.input);
   for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
-  if (o.arith) scene.arith = *arithmetic_named(*o.arith);
+  overrides_of(o).apply(scene);
   Memory machine(layout.memory_words()), shown(layout.memory_words());
   RunControl control;
   OrbitRender render(std::move(scene), layout, machine, control, o.threads);
@@ -256,6 +263,8 @@ void reject_contradictions(const ViewCommandOptions& o) {
     throw CommandExit(2, "fb76: --after-reloads needs a scene (.toml) to reload, not a memory image");
   if (o.arith && !is_scene(o))
     throw CommandExit(2, "fb76: --arith chooses a render's arithmetic: give a scene (.toml), not a memory image");
+  if (o.subdivision && !is_scene(o))
+    throw CommandExit(2, "fb76: --subdivision chooses how a render subdivides: give a scene (.toml), not a memory image");
   if (is_scene(o) && (o.band || o.contents))
     throw CommandExit(2, "fb76: --band and --contents describe a memory image; a scene's render says where it is");
   if (o.compare && !o.reference) throw CommandExit(2, "fb76: --compare needs a --reference picture");
@@ -336,6 +345,10 @@ void add_view_command(CLI::App& app) {
                   std::string("A scene's arithmetic of the subdivision and shading (default: the scene's, else double): ") +
                       kArithmeticNames)
       ->check(CLI::IsMember(arithmetic_names()));
+  cmd->add_option("--subdivision", o->subdivision,
+                  std::string("Where a scene's subdivision stops (default: the scene's, else pixel): ") +
+                      kSubdivisionEndNames + "; scan is several times faster (docs/benchmarks.md)")
+      ->check(CLI::IsMember(subdivision_end_names()));
   cmd->add_option("--band", o->band, "A memory image of a band's planes: which band")->check(CLI::NonNegativeNumber);
   cmd->add_option("--contents", o->contents, "A memory image: 'planes' of a band or the 'display' picture")
       ->check(CLI::IsMember({"planes", "display"}));

@@ -8,8 +8,9 @@
 namespace fb76 {
 
 LiveRender::LiveRender(std::filesystem::path scene, const BandLayout& layout, Memory& memory, RunControl& control,
-                       std::optional<Arithmetic> arith)
-    : path_(std::move(scene)), layout_(layout), memory_(memory), control_(control), arith_(arith), watch_(path_) {
+                       RenderOverrides overrides)
+    : path_(std::move(scene)), layout_(layout), memory_(memory), control_(control), overrides_(overrides),
+      watch_(path_) {
   adopt(read_reporting(path_));
   memory_.set_monitor(&control_);
   control_.set_clock([job = job_] { return *job ? (*job)->emulated_seconds() : 0.0; });
@@ -20,7 +21,7 @@ LiveRender::~LiveRender() { stop(); }
 Scene LiveRender::read_reporting(const std::filesystem::path& path) const {
   Scene scene = read_scene(path);
   for (const std::string& w : scene.warnings) std::cerr << "fb76: " << w << '\n';
-  if (arith_) scene.arith = *arith_;
+  overrides_.apply(scene);
   return scene;
 }
 

@@ -17,16 +17,17 @@
 #include "framebuffer/band_layout.hpp"
 #include "framebuffer/depth_mapping.hpp"
 #include "framebuffer/memory.hpp"
+#include "renderer/render_overrides.hpp"
 #include "renderer/scene.hpp"
 
 namespace fb76 {
 
 class LiveRender {
  public:
-  // Reads the scene (its errors propagate: the command reports them) and sets the clock. An
-  // `arith` given replaces the scene's own ([render] arith), at every reload too.
+  // Reads the scene (its errors propagate: the command reports them) and sets the clock. The
+  // overrides replace the scene's own [render] choices, at every reload too.
   LiveRender(std::filesystem::path scene, const BandLayout& layout, Memory& memory, RunControl& control,
-             std::optional<Arithmetic> arith = std::nullopt);
+             RenderOverrides overrides = {});
   ~LiveRender();
   LiveRender(const LiveRender&) = delete;
   LiveRender& operator=(const LiveRender&) = delete;
@@ -52,7 +53,7 @@ class LiveRender {
   BandLayout layout_;
   Memory& memory_;
   RunControl& control_;
-  std::optional<Arithmetic> arith_;
+  RenderOverrides overrides_;
   Scene scene_;
   std::optional<DepthMapping> depth_;
   // The job's running counts for the emulated clock: handed over when the job starts (on the

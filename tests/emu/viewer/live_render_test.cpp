@@ -33,7 +33,7 @@ TEST(LiveRender, RendersInTheArithmeticGiven) {
   const BandLayout layout = BandLayout::utah();
   Memory memory(layout.memory_words());
   RunControl control;
-  LiveRender live(test::fixture("scenes/teapot.toml"), layout, memory, control, Arithmetic::host_float);
+  LiveRender live(test::fixture("scenes/teapot.toml"), layout, memory, control, {.arith = Arithmetic::host_float, .subdivision = std::nullopt});
   live.start();
   // Polled, not timed: a render that never ends fails here after a minute instead of hanging.
   for (int k = 0; k < 6000 && control.snapshot().state == RunState::running; ++k)

@@ -64,15 +64,14 @@ Agreement compare(const Coverage& pixel, const Coverage& scan) {
   return a;
 }
 
-class DirectScanOnAScene : public testing::TestWithParam<const char*> {};
-
 // Every (patch, pixel) pair either way, at the same point: Newton meets the same goal (10^-9
 // pixel) on the same surface from different starts, so the two points differ by what the goal
 // leaves. Measured (2026-12-15): (u, v) 6.5 x 10^-10 at most, the eye depth 5.5 x 10^-11 of
 // itself (the teapot's silhouettes, where the depth is steepest on screen; a depth code there is
 // 3 x 10^-6 of it); the bounds are three times those.
-TEST_P(DirectScanOnAScene, CoversTheSameCentresAtTheSamePoints) {
-  const Scene scene = read_scene(fixture(std::string("scenes/") + GetParam()));
+void expect_the_same_coverage(const char* name) {
+  SCOPED_TRACE(name);
+  const Scene scene = read_scene(fixture(std::string("scenes/") + name));
   const Subdivided pixel = subdivide_scene(scene, SubdivisionEnd::pixel);
   const Subdivided scan = subdivide_scene(scene, SubdivisionEnd::scan);
   const Agreement a = compare(pixel.coverage, scan.coverage);
@@ -87,8 +86,12 @@ TEST_P(DirectScanOnAScene, CoversTheSameCentresAtTheSamePoints) {
   EXPECT_LT(scan.counts.newton_iterations, pixel.counts.newton_iterations);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, DirectScanOnAScene,
-                         testing::Values("teapot.toml", "closeup-body.toml", "fig5-anamorphic.toml", "fig9b-textured-highlights.toml", "plane-zoneplate.toml"));
+// One test for the five scenes: each process of the suite starts the program's libraries anew.
+TEST(DirectScan, CoversTheSameCentresAtTheSamePointsOnFiveScenes) {
+  for (const char* name : {"teapot.toml", "closeup-body.toml", "fig5-anamorphic.toml",
+                           "fig9b-textured-highlights.toml", "plane-zoneplate.toml"})
+    expect_the_same_coverage(name);
+}
 
 // Through the memory, the plain teapot's words are the same either way: the depth test sees the
 // same depths, the shading the same points.
@@ -107,6 +110,29 @@ TEST(DirectScan, ThePlainTeapotsPictureIsTheSame) {
   EXPECT_EQ(depth_differs, 0);
   EXPECT_EQ(intensity_differs, 0);
   EXPECT_GT(scan.stats.subdivision.scanned, 1000u);
+}
+
+// In the shorter arithmetics the two ends may claim a centre on a shared edge a different number
+// of times (each piece's margin is its own), but they write the same pixels: the scan opens no
+// hole and covers nothing more.
+TEST(DirectScan, WritesThePixelsOfTheSubdivisionToPixelsInEachArithmetic) {
+  for (const Arithmetic arith : {Arithmetic::host_float, Arithmetic::fp11}) {
+    SCOPED_TRACE(arithmetic_name(arith));
+    Scene scene = read_scene(fixture("scenes/teapot.toml"));
+    scene.arith = arith;
+    Memory memory;
+    const JobResult pixel = run_job(scene, BandLayout::utah(), memory);
+    scene.subdivision = SubdivisionEnd::scan;
+    const JobResult scan = run_job(scene, BandLayout::utah(), memory);
+    int written_differs = 0, written = 0;
+    for (std::size_t i = 0; i < pixel.film.depth.size(); ++i) {
+      const bool a = pixel.film.depth[i] != DepthWord::max_code, b = scan.film.depth[i] != DepthWord::max_code;
+      written_differs += a != b;
+      written += a;
+    }
+    EXPECT_EQ(written_differs, 0);
+    EXPECT_GT(written, 20000);
+  }
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 # build/fuzz/seeds): every scene of fixtures/scenes with its first patch file and its first
 # picture as the parts of one input (tests/fuzz/fuzz_files.hpp), the scene's file names changed
 # to the parts' names; every patch file of fixtures/; the dump descriptions of tests/fuzz/seeds
-# each with words of a band's planes. The findings kept in tests/fuzz/regressions join them.
+# each with words of a band's planes. The render target also gets each scene with the direct scan
+# (subdivision = "scan"). The findings kept in tests/fuzz/regressions join them.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 out=${1:-build/fuzz/seeds}
@@ -11,18 +12,26 @@ sep=$'\n----8<----\n'
 rm -rf "$out"
 mkdir -p "$out"/{scene,patches,dump,render}
 
-for scene in fixtures/scenes/*.toml; do
-  name=$(basename "$scene" .toml)
+# One input of a scene: its TOML (with `extra` appended), its first patch file, its first picture.
+scene_input() {
+  local scene=$1 extra=$2 patches picture
   patches=$(sed -n 's/^patches *= *"\([^"]*\)".*/\1/p' "$scene" | head -1)
   picture=$(sed -n 's/^file *= *"\([^"]*\)".*/\1/p' "$scene" | head -1)
-  {
-    sed -e 's/^patches *= *"[^"]*"/patches = "patches.txt"/' -e 's/^file *= *"[^"]*"/file = "picture.png"/' "$scene"
-    printf '%s' "$sep"
-    cat "fixtures/scenes/$patches"
-    printf '%s' "$sep"
-    if [ -n "$picture" ]; then cat "fixtures/scenes/$picture"; fi
-  } > "$out/scene/$name"
+  sed -e 's/^patches *= *"[^"]*"/patches = "patches.txt"/' -e 's/^file *= *"[^"]*"/file = "picture.png"/' "$scene"
+  printf '%s' "$extra"
+  printf '%s' "$sep"
+  cat "fixtures/scenes/$patches"
+  printf '%s' "$sep"
+  if [ -n "$picture" ]; then cat "fixtures/scenes/$picture"; fi
+}
+
+for scene in fixtures/scenes/*.toml; do
+  name=$(basename "$scene" .toml)
+  scene_input "$scene" "" > "$out/scene/$name"
   cp "$out/scene/$name" "$out/render/$name"
+  if ! grep -q '^\[render\]' "$scene"; then
+    scene_input "$scene" $'\n[render]\nsubdivision = "scan"\n' > "$out/render/$name-scan"
+  fi
 done
 for patches in fixtures/*.txt; do
   cp "$patches" "$out/patches/$(basename "$patches" .txt)"

@@ -267,6 +267,12 @@ struct BandPatches::Work {
   std::vector<Fragment> fragments;
   std::vector<Leaf> leaves;
 
+  // Ready to be made again (renderer/ordered_work.hpp), keeping the lists' room.
+  void reset() {
+    culled = false, max_visits = 0, counts = {}, errors = {};
+    fragments.clear(), leaves.clear();
+  }
+
   // The same work as a subdivision with `max_visits` would make: one that stopped short of its
   // bound, within that bound; one that reached its bound, at the same bound (work_bound.hpp: a
   // subdivision with fewer visits allowed makes a prefix of one with more).
@@ -302,7 +308,8 @@ void BandPatches::draw_all(unsigned threads) {
     }
     begin(index);
     if (!work.made_as_with(allowance())) {
-      work = Work{false, allowance(), {}, {}, {}, {}};
+      work.reset();
+      work.max_visits = allowance();
       record(patches[index], work);
     }
     stats_.subdivision += work.counts;
@@ -311,7 +318,9 @@ void BandPatches::draw_all(unsigned threads) {
     for (const Leaf& leaf : work.leaves) stores_->catmull.store(patches[index], leaf);
     stats_.visit_pool_used += pool_drawn(work.counts.visits);
   };
-  make_in_parallel_use_in_order<Work>(patches.size(), threads, make, use);
+  // The works' room is kept on the rendering thread from band to band and picture to picture.
+  thread_local std::vector<std::unique_ptr<Work>> spare;
+  make_in_parallel_use_in_order<Work>(patches.size(), threads, make, use, spare);
 }
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,

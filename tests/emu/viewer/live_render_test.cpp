@@ -10,23 +10,20 @@
 #include "emu/band_scheduler.hpp"
 #include "emu/viewer/live_render.hpp"
 #include "renderer/scene_reader.hpp"
+#include "support/memory_words.hpp"
 #include "support/scenes.hpp"
 
 namespace fb76 {
 namespace {
 
-std::vector<std::uint16_t> words(const Memory& m) {
-  std::vector<std::uint16_t> w(m.size_words());
-  for (WordIndex i = 0; i < m.size_words(); ++i) w[i] = m.peek(i);
-  return w;
-}
+using test::memory_words;
 
 std::vector<std::uint16_t> job_words(Arithmetic a) {
   Scene scene = read_scene(test::fixture("scenes/teapot.toml"));
   scene.arith = a;
   Memory memory;
   run_job(scene, BandLayout::utah(), memory);
-  return words(memory);
+  return memory_words(memory);
 }
 
 TEST(LiveRender, RendersInTheArithmeticGiven) {
@@ -41,7 +38,7 @@ TEST(LiveRender, RendersInTheArithmeticGiven) {
   live.stop();
   ASSERT_EQ(control.snapshot().state, RunState::finished);
   const std::vector<std::uint16_t> single = job_words(Arithmetic::host_float);
-  EXPECT_TRUE(words(memory) == single);
+  EXPECT_TRUE(memory_words(memory) == single);
   EXPECT_FALSE(single == job_words(Arithmetic::double_precision));
 }
 

@@ -14,16 +14,13 @@
 #include "emu/viewer/orbit_session.hpp"
 #include "emu/viewer/picture_rate.hpp"
 #include "renderer/scene_reader.hpp"
+#include "support/memory_words.hpp"
 #include "support/scenes.hpp"
 
 namespace fb76 {
 namespace {
 
-std::vector<std::uint16_t> words(const Memory& m) {
-  std::vector<std::uint16_t> w(m.size_words());
-  for (WordIndex i = 0; i < m.size_words(); ++i) w[i] = m.peek(i);
-  return w;
-}
+using test::memory_words;
 
 Scene teapot() { return read_scene(test::fixture("scenes/teapot.toml")); }
 
@@ -57,9 +54,9 @@ TEST(OrbitRender, APictureIsTheJobOfItsPosesCamera) {
   moved.camera = Orbit(moved).camera(pose);
   Memory alone(layout.memory_words());
   const JobResult job = run_job(moved, layout, alone);
-  EXPECT_TRUE(picture->words == words(alone));
+  EXPECT_TRUE(picture->words == memory_words(alone));
   EXPECT_TRUE(picture->film.intensity == job.film.intensity);
-  EXPECT_FALSE(picture->words == words(Memory(layout.memory_words())));  // something was drawn
+  EXPECT_FALSE(picture->words == memory_words(Memory(layout.memory_words())));  // something was drawn
 }
 
 TEST(OrbitRender, ANewerPoseStopsThePictureUnderWayAndIsTheOneFinished) {
@@ -121,7 +118,7 @@ TEST(OrbitSession, ADragTurnsAndTheWheelDolliesWithinTheLimits) {
   render.start();
   session.start(0);
   ASSERT_TRUE(take_until(session, [&] { return session.shown_number() == 1; }));
-  EXPECT_TRUE(words(shown) == render.latest()->words);
+  EXPECT_TRUE(memory_words(shown) == render.latest()->words);
   EXPECT_FALSE(session.take_picture(2));  // nothing newer
 
   session.drag(10, -5);  // right and up: the camera turns left and comes down
@@ -133,7 +130,7 @@ TEST(OrbitSession, ADragTurnsAndTheWheelDolliesWithinTheLimits) {
   EXPECT_EQ(session.pose().distance, render.orbit().min_distance());
   ASSERT_TRUE(take_until(session, [&] { return !render.rendering() && session.shown_number() >= 2; }));
   EXPECT_EQ(render.latest()->pose, session.pose());
-  EXPECT_TRUE(words(shown) == render.latest()->words);
+  EXPECT_TRUE(memory_words(shown) == render.latest()->words);
   EXPECT_TRUE(log.str().empty());  // the interactive orbit prints nothing
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "emu/viewer/viewport.hpp"
+#include "support/display.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
@@ -57,13 +58,7 @@ std::vector<Step> steps_printed(const std::string& output) {
 
 class OrbitWindow : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) {
-      if (std::getenv("FB76_REQUIRE_DISPLAY")) FAIL() << "no DISPLAY: the viewer tests must run (xvfb-run)";
-      GTEST_SKIP() << "no DISPLAY";
-    }
-  }
+  void SetUp() override { test::require_display(); }
   static std::string scene() { return test::fixture("scenes/teapot.toml").string(); }
   test::TempDir dir;
 };

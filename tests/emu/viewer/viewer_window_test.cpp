@@ -26,6 +26,7 @@
 #include "framebuffer/word.hpp"
 #include "renderer/scene_reader.hpp"
 #include "emu/dump_description.hpp"
+#include "support/display.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
 #include "support/started_program.hpp"
@@ -60,14 +61,7 @@ Screenshot read_png(const std::filesystem::path& path) {
 
 class ViewerWindow : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) {
-      // In CI a missing display is a failure, never a skip.
-      if (std::getenv("FB76_REQUIRE_DISPLAY")) FAIL() << "no DISPLAY: the viewer tests must run (xvfb-run)";
-      GTEST_SKIP() << "no DISPLAY";
-    }
-  }
+  void SetUp() override { test::require_display(); }
 
   static std::string scene() { return test::fixture("scenes/teapot.toml").string(); }
 

@@ -166,16 +166,21 @@ double host_milliseconds(const Scene& scene, int runs) {
   return best;
 }
 
-// The host's time against the covered pixels at the same sizes: it grows with the area too.
-void write_host_plot(const std::vector<SizedJob>& sizes, const std::vector<double>& milliseconds,
-                     const FidelityOptions& o) {
+// The host's time against the covered pixels at the same sizes, with the subdivision ending at
+// pixels (the 1976 program) and with the direct scan: both grow with the area.
+void write_host_plot(const std::vector<SizedJob>& sizes, const std::vector<double>& pixel_ms,
+                     const std::vector<double>& scan_ms, const FidelityOptions& o) {
   ScatterPlot plot;
   plot.title = "The plain teapot at " + std::to_string(sizes.size()) + " sizes: host time on one thread against area";
+  plot.points_label = "--subdivision pixel (the default)";
+  plot.second_label = "--subdivision scan";
   double most_pixels = 0, most_ms = 0;
   for (std::size_t k = 0; k < sizes.size(); ++k) {
-    plot.points.push_back({static_cast<double>(sizes[k].job.covered) / 1e3, milliseconds[k]});
-    most_pixels = std::max(most_pixels, plot.points.back().x);
-    most_ms = std::max(most_ms, plot.points.back().y);
+    const double covered = static_cast<double>(sizes[k].job.covered) / 1e3;
+    plot.points.push_back({covered, pixel_ms[k]});
+    plot.second_points.push_back({covered, scan_ms[k]});
+    most_pixels = std::max(most_pixels, covered);
+    most_ms = std::max({most_ms, pixel_ms[k], scan_ms[k]});
   }
   plot.x = axis_to(1.04 * most_pixels, "covered pixels (thousands)");
   plot.y = axis_to(1.04 * most_ms, "host time (ms, the fastest run)");
@@ -253,13 +258,15 @@ void run_fidelity(FidelityOptions o) {
   m.sizes = time_sizes(scenes, o.sizes);
   m.fit = fit_time_to_area(m.sizes);
   write_area_plot(m.sizes, m.fit, o);
-  std::vector<double> host_ms;
+  std::vector<double> pixel_ms, scan_ms;
   for (const SizedJob& size : m.sizes) {
     Scene scene = load(scenes / "teapot.toml");
     scene.camera.fov_degrees = static_cast<Real>(size.fov_degrees);
-    host_ms.push_back(host_milliseconds(scene, o.quick ? 1 : kHostRuns));
+    pixel_ms.push_back(host_milliseconds(scene, o.quick ? 1 : kHostRuns));
+    scene.subdivision = SubdivisionEnd::scan;
+    scan_ms.push_back(host_milliseconds(scene, o.quick ? 1 : kHostRuns));
   }
-  write_host_plot(m.sizes, host_ms, o);
+  write_host_plot(m.sizes, pixel_ms, scan_ms, o);
   std::ostringstream report;
   print_report(report, m, o);
   std::cout << report.str();

@@ -106,11 +106,18 @@ void marker(OIIO::ImageBuf& image, Pixel at, Rgb c) {
 void legend(OIIO::ImageBuf& image, const ScatterPlot& p) {
   using OIIO::ImageBufAlgo::TextAlignX, OIIO::ImageBufAlgo::TextAlignY;
   const int x = kLeft + 24, y = kTop + 20;
-  marker(image, {x, y}, kPointColour);
-  text(image, p, x + 16, y, "measured", kFontSize, TextAlignX::Left, TextAlignY::Center);
+  int row = y;
+  marker(image, {x, row}, kPointColour);
+  text(image, p, x + 16, row, p.points_label, kFontSize, TextAlignX::Left, TextAlignY::Center);
+  if (!p.second_points.empty()) {
+    row += 25;
+    marker(image, {x, row}, kSecondPointColour);
+    text(image, p, x + 16, row, p.second_label, kFontSize, TextAlignX::Left, TextAlignY::Center);
+  }
   if (!p.line) return;
-  fill(image, x - 10, y + 24, x + 10, y + 27, kLineColour);
-  text(image, p, x + 16, y + 25, "least-squares line", kFontSize, TextAlignX::Left, TextAlignY::Center);
+  row += 25;
+  fill(image, x - 10, row - 1, x + 10, row + 2, kLineColour);
+  text(image, p, x + 16, row, "least-squares line", kFontSize, TextAlignX::Left, TextAlignY::Center);
 }
 
 }  // namespace
@@ -142,6 +149,7 @@ std::vector<std::uint8_t> draw_scatter_plot(const ScatterPlot& p) {
   axes_and_labels(image, p);
   if (p.line) fitted_line(image, p);
   for (const PlotPoint& q : p.points) marker(image, plot_pixel(p, q.x, q.y), kPointColour);
+  for (const PlotPoint& q : p.second_points) marker(image, plot_pixel(p, q.x, q.y), kSecondPointColour);
   legend(image, p);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(p.width) * p.height * 3);
   image.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, bytes.data());

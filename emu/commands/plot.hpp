@@ -18,6 +18,7 @@ inline constexpr Rgb kPlotBackground{255, 255, 255};
 inline constexpr Rgb kPlotInk{0, 0, 0};  // axes, ticks, text
 inline constexpr Rgb kPlotGrid{228, 228, 228};
 inline constexpr Rgb kPointColour{200, 30, 30};
+inline constexpr Rgb kSecondPointColour{30, 150, 60};
 inline constexpr Rgb kLineColour{30, 90, 200};
 
 inline constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -43,6 +44,10 @@ struct ScatterPlot {
   std::string title;
   Axis x, y;
   std::vector<PlotPoint> points;
+  std::string points_label = "measured";
+  // A second set of points, in their own colour, beside the first (none: empty).
+  std::vector<PlotPoint> second_points;
+  std::string second_label;
   std::optional<PlotLine> line;
   int width = 800, height = 560;
   std::string font = kDefaultFont;

@@ -615,8 +615,10 @@ class Subdivider {
   }
 
   // How far outside the unit square the bilinear preimage of a centre the piece covers can lie,
-  // in s and in t: the surface is within `flatness` of the bilinear map each way (its control
-  // points are, and it lies in their hull; so within sqrt(2) flatness), and a screen distance r
+  // in s and in t: the image is within `flatness` of the bilinear map each way (so within
+  // sqrt(2) flatness: the difference of a polynomial image and the bilinear map has the control
+  // points' differences for its own, whose hull holds it; under perspective W's spread of at most
+  // 1/16 keeps the rational image close to that), and a screen distance r
   // moves the preimage by up to r |dt| / |det| in s (the inverse's row); taken at the corner where
   // that is largest, with a hundredth of a pixel for the rounding, and doubled for the map's
   // curvature between corners.

@@ -135,5 +135,36 @@ TEST(DirectScan, WritesThePixelsOfTheSubdivisionToPixelsInEachArithmetic) {
   }
 }
 
+// Where a texture is filtered the footprints differ (a leaf's corners against the pixel's own
+// derivatives), and so may the intensities. Measured (2026-12-15, 16-bit words of 65535): figure
+// 2 differs by 24 on average, 399 of its 27,115 pixels by more than 1/255; figure 10 (texture
+// and reflection) by 69, 1,513 pixels (the rim and the lid, seen at a grazing angle, where the
+// affine footprint of either is a poor guess). The bounds are twice those.
+TEST(DirectScan, TexturedPicturesDifferOnlyByTheFootprint) {
+  struct Case {
+    const char* scene;
+    double mean;
+    int apart;  // pixels more than 1/255 apart
+  };
+  for (const Case c : {Case{"fig2-grid.toml", 48, 800}, Case{"fig10-glazed.toml", 140, 3000}}) {
+    SCOPED_TRACE(c.scene);
+    Scene scene = read_scene(fixture(std::string("scenes/") + c.scene));
+    Memory memory;
+    const JobResult pixel = run_job(scene, BandLayout::utah(), memory);
+    scene.subdivision = SubdivisionEnd::scan;
+    const JobResult scan = run_job(scene, BandLayout::utah(), memory);
+    double sum = 0;
+    int covered = 0, apart = 0;
+    for (std::size_t i = 0; i < pixel.film.intensity.size(); ++i) {
+      if (pixel.film.depth[i] == DepthWord::max_code) continue;
+      const int d = std::abs(int(pixel.film.intensity[i]) - int(scan.film.intensity[i]));
+      sum += d, ++covered, apart += d > 257;
+    }
+    EXPECT_GT(covered, 20000);
+    EXPECT_LT(sum / covered, c.mean);
+    EXPECT_LT(apart, c.apart);
+  }
+}
+
 }  // namespace
 }  // namespace fb76

@@ -66,6 +66,15 @@ run_tests() {
     # `threads` (the viewer's window tests and the threaded units; tests/CMakeLists.txt).
     build tsan fb76 fb76_thread_tests fb76_viewer_tests
     ctest --preset tsan -j2 -L threads
+  elif [ "$preset" = asan ]; then
+    # The sanitizers look for memory errors and undefined behaviour in the code the tests reach.
+    # Four long tests (20 to 45 s each under AddressSanitizer) reach nothing the rest do not: the
+    # texture-aliasing measurement on two patterns (the filters, which the texture-filter tests
+    # cover), fidelity's quick run (the clock and the plot, covered by their own tests) and the
+    # address map swept over whole dumps (covered by the console's other tests). The release run
+    # keeps them; leaving them out keeps CI within its time.
+    build asan
+    ctest --preset asan -j2 -E '^(Patterns/TextureAliasing\.|FidelityCli\.QuickRunWritesThePlotAndTheTables$|ConsoleCli\.MeaningsAgreeWithTheAddressMapInBothLayouts$)'
   else
     build "$preset"
     ctest --preset "$preset" -j2

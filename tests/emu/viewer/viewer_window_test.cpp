@@ -490,14 +490,19 @@ TEST_F(ViewerWindow, AnIdleWindowDrawsNothingAndTakesNoCpu) {
     ASSERT_TRUE(programs[k]->started());
   }
   for (const auto& log : logs) ASSERT_TRUE(wait_for_log(log, "frame 3\n")) << read_text(log);
-  // Start-up is over once a whole second passes without a frame (the window's first events,
-  // the render thread's halt at its first write, come when a loaded machine gets to them).
-  for (int k = 0, settled = 0; k < 60 && settled < 1; ++k) {
+  // Start-up is over once a whole second passes without a frame and with under 5 % of a core
+  // used by each (the window's first events, the render thread's halt at its first write and the
+  // orbit's first picture come when a loaded machine gets to them: under AddressSanitizer in a
+  // busy CI the orbit's first picture takes seconds, during which its window draws nothing).
+  for (int k = 0, settled = 0; k < 120 && settled < 1; ++k) {
     std::vector<int> counts;
-    for (const auto& log : logs) counts.push_back(frames_in(log));
+    std::vector<long long> cpu;
+    for (std::size_t j = 0; j < logs.size(); ++j)
+      counts.push_back(frames_in(logs[j])), cpu.push_back(cpu_nanoseconds(programs[j]->pid()));
     std::this_thread::sleep_for(std::chrono::seconds(1));
     settled = 1;
-    for (std::size_t j = 0; j < logs.size(); ++j) settled &= counts[j] == frames_in(logs[j]);
+    for (std::size_t j = 0; j < logs.size(); ++j)
+      settled &= counts[j] == frames_in(logs[j]) && cpu_nanoseconds(programs[j]->pid()) - cpu[j] < 50'000'000;
   }
   std::vector<int> frames;
   std::vector<long long> before;

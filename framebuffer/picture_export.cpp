@@ -1,13 +1,11 @@
 #include "framebuffer/picture_export.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/output_set.hpp"
 
@@ -27,32 +25,31 @@ Container container_of(const std::filesystem::path& path) {
                       "': expected .png, .tif, .tiff or .exr");
 }
 
-// OpenImageIO writes into memory: the output's own code writes the file and checks every write,
-// which a writer's library does not always report (a full disk).
-std::string encode_with_oiio(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                             const void* pixels) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw FileError(path.string() + ": cannot write: " + OIIO::geterror());
-  OIIO::Filesystem::IOVecOutput memory;
-  if (!out->set_ioproxy(&memory) || !out->open(path.string(), spec) || !out->write_image(type, pixels) ||
-      !out->close())
-    throw FileError(path.string() + ": cannot write: " + out->geterror());
-  const std::vector<unsigned char>& bytes = memory.buffer();
-  return std::string(bytes.begin(), bytes.end());
+ImageLayout plain_layout(int width, int height, int channels, PixelType type) {
+  ImageLayout layout;
+  layout.width = width, layout.height = height, layout.channels = channels, layout.type = type;
+  return layout;
+}
+
+std::string encode_with_library(const std::filesystem::path& path, const ImageLayout& layout, const void* pixels) {
+  try {
+    return image_library().encode(path.string(), layout, pixels);
+  } catch (const ImageLibraryError& e) {
+    throw FileError(path.string() + ": cannot write: " + e.what());
+  }
 }
 
 std::string encode_exr(const Film& film, const DepthMapping& depth, const std::filesystem::path& path) {
-  OIIO::ImageSpec spec(film.width, film.height, 2, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"Y", "Z"};
-  spec.z_channel = 1;
-  spec.attribute("fb76:near", static_cast<float>(depth.near));
-  spec.attribute("fb76:far", static_cast<float>(depth.far));
+  ImageLayout layout = plain_layout(film.width, film.height, 2, PixelType::f32);
+  layout.channel_names = {"Y", "Z"};
+  layout.z_channel = 1;
+  layout.attributes = {{"fb76:near", static_cast<float>(depth.near)}, {"fb76:far", static_cast<float>(depth.far)}};
   std::vector<float> pixels(2 * film.intensity.size());
   for (std::size_t i = 0; i < film.intensity.size(); ++i) {
     pixels[2 * i] = static_cast<float>(IntensityWord::from_bits(film.intensity[i]).to_real());
     pixels[2 * i + 1] = static_cast<float>(DepthMapping::unit_depth(DepthWord::from_bits(film.depth[i])));
   }
-  return encode_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+  return encode_with_library(path, layout, pixels.data());
 }
 
 }  // namespace
@@ -71,12 +68,10 @@ std::string encode_picture(const Film& film, const DepthMapping& depth, const st
   const Container container = container_of(path);
   if (container == Container::exr) return encode_exr(film, depth, path);
   if (bits.value_or(container == Container::png ? 8 : 16) == 8) {
-    const OIIO::ImageSpec spec(film.width, film.height, 1, OIIO::TypeDesc::UINT8);
     const auto pixels = film.display_bytes();
-    return encode_with_oiio(path, spec, OIIO::TypeDesc::UINT8, pixels.data());
+    return encode_with_library(path, plain_layout(film.width, film.height, 1, PixelType::u8), pixels.data());
   }
-  const OIIO::ImageSpec spec(film.width, film.height, 1, OIIO::TypeDesc::UINT16);
-  return encode_with_oiio(path, spec, OIIO::TypeDesc::UINT16, film.intensity.data());
+  return encode_with_library(path, plain_layout(film.width, film.height, 1, PixelType::u16), film.intensity.data());
 }
 
 void export_picture(const Film& film, const DepthMapping& depth, const std::filesystem::path& path,
@@ -97,8 +92,7 @@ std::string encode_png8(const std::filesystem::path& path, int width, int height
   check_png_name(path);
   if (pixels.size() != static_cast<std::size_t>(width) * height * channels)
     throw std::invalid_argument("encode_png8: the pixels do not match the size");
-  const OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-  return encode_with_oiio(path, spec, OIIO::TypeDesc::UINT8, pixels.data());
+  return encode_with_library(path, plain_layout(width, height, channels, PixelType::u8), pixels.data());
 }
 
 void export_png8(const std::filesystem::path& path, int width, int height, int channels,

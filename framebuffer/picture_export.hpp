@@ -1,4 +1,5 @@
-// Export of the finished picture with OpenImageIO. The format follows the file extension:
+// Export of the finished picture with OpenImageIO (framebuffer/image_library.hpp). The format
+// follows the file extension:
 //   .png          8-bit grey (the display bytes), or 16-bit (the intensity words) when asked;
 //   .tif / .tiff  16-bit grey (the intensity words), or 8-bit when asked;
 //   .exr          float channels Y (intensity) and Z (depth on the mapping's scale: 0 at

@@ -8,8 +8,7 @@
 #include <memory>
 #include <string>
 
-#include <OpenImageIO/imageio.h>
-
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/input_file.hpp"
 #include "framebuffer/output_file.hpp"
 
@@ -17,29 +16,14 @@ namespace fb76 {
 
 namespace {
 
-// OpenImageIO's reason in one line: its error text repeats the reason in the words of each
-// layer (OIIO, then libpng), one line each.
-std::string first_line(std::string text) {
-  text.erase(std::min(text.find('\n'), text.size()));
-  return text.empty() ? "unknown error" : text;
-}
-
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
   throw FileError(path.string() + ": cannot read the picture: " + why);
 }
 
-// Each error is taken (and cleared) where it is set, so that none is left pending: OpenImageIO
-// prints a pending error of a destroyed ImageInput, and keeps the per-thread one allocated.
-std::string consume_error(OIIO::ImageInput* in) {
-  std::string text = in ? in->geterror() : std::string();
-  const std::string global = OIIO::geterror();
-  return first_line(text.empty() ? global : text);
-}
-
 // The size the file claims, checked before a pixel is allocated.
-void check_size(const std::filesystem::path& path, const OIIO::ImageSpec& spec) {
-  const std::int64_t w = spec.width, h = spec.height;
-  if (w <= 0 || h <= 0 || spec.nchannels <= 0) throw FileError(path.string() + ": the picture is empty");
+void check_size(const std::filesystem::path& path, const ImageLayout& layout) {
+  const std::int64_t w = layout.width, h = layout.height;
+  if (w <= 0 || h <= 0 || layout.channels <= 0) throw FileError(path.string() + ": the picture is empty");
   if (w > kMaxPictureSide || h > kMaxPictureSide || w * h > kMaxPicturePixels)
     throw FileError(path.string() + ": the picture claims to be " + std::to_string(w) + "x" + std::to_string(h) +
                     " pixels: fb76 reads pictures of at most " + std::to_string(kMaxPictureSide) +
@@ -75,20 +59,16 @@ void check_png_chunks(const std::filesystem::path& path) {
 
 // Rows are read a band at a time and turned to grey at once: the memory grows with what the
 // file really holds, not with what its header claims.
-void read_rows(OIIO::ImageInput& in, const std::filesystem::path& path, GreyPicture& p) {
-  const OIIO::ImageSpec& spec = in.spec();
-  const int channels = std::min(spec.nchannels, 3);
+void read_rows(ImageReader& in, GreyPicture& p) {
+  const int channels = std::min(in.layout().channels, 3);
   const auto width = static_cast<std::size_t>(p.width);
   constexpr int kRows = 64;
-  std::vector<float> rows(width * kRows * static_cast<std::size_t>(channels));
-  const bool tiled = spec.tile_width > 0;
-  if (tiled) rows.resize(width * static_cast<std::size_t>(p.height) * static_cast<std::size_t>(channels));
-  for (int y = 0; y < p.height; y += tiled ? p.height : kRows) {
-    const int y_end = tiled ? p.height : std::min(p.height, y + kRows);
-    const bool ok = tiled ? in.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, rows.data())
-                          : in.read_scanlines(0, 0, spec.y + y, spec.y + y_end, 0, 0, channels,
-                                              OIIO::TypeDesc::FLOAT, rows.data());
-    if (!ok) fail(path, consume_error(&in));
+  const bool tiled = in.layout().tiled;
+  const int band = tiled ? p.height : kRows;
+  std::vector<float> rows(width * static_cast<std::size_t>(band) * static_cast<std::size_t>(channels));
+  for (int y = 0; y < p.height; y += band) {
+    const int y_end = std::min(p.height, y + band);
+    in.read_rows(y, y_end, channels, rows.data());
     const std::size_t n = width * static_cast<std::size_t>(y_end - y);
     for (std::size_t i = 0; i < n; ++i) {
       const float* px = &rows[i * static_cast<std::size_t>(channels)];
@@ -103,17 +83,16 @@ void read_rows(OIIO::ImageInput& in, const std::filesystem::path& path, GreyPict
 GreyPicture read_grey_picture(const std::filesystem::path& path) {
   check_input_file(path);
   check_png_chunks(path);
-  // The reader of the extension's format only: another reader's guess at a damaged file is
-  // no help, and the fewer readers a user's file reaches, the fewer libraries' defects.
-  OIIO::attribute("try_all_readers", 0);
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
-  if (!in) fail(path, consume_error(nullptr));
-  const OIIO::ImageSpec& spec = in->spec();
-  check_size(path, spec);
-  GreyPicture p{spec.width, spec.height, {}};
-  read_rows(*in, path, p);
-  if (!in->close()) fail(path, consume_error(in.get()));
-  return p;
+  try {
+    std::unique_ptr<ImageReader> in = image_library().open(path.string());
+    check_size(path, in->layout());
+    GreyPicture p{in->layout().width, in->layout().height, {}};
+    read_rows(*in, p);
+    in->close();
+    return p;
+  } catch (const ImageLibraryError& e) {
+    fail(path, e.what());
+  }
 }
 
 }  // namespace fb76

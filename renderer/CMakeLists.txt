@@ -1,6 +1,6 @@
 # renderer: patches, camera, scenes, Catmull subdivision, texture sources and filters, shading,
-# through framebuffer/. OpenImageIO only for its TextureSystem (the modern reference filters);
-# FFTW3 for Fourier synthesis of patterns.
+# through framebuffer/ (whose image library gives OpenImageIO's TextureSystem, the modern
+# reference filters); FFTW3 for Fourier synthesis of patterns.
 add_library(fb76_renderer
   anamorph.cpp
   arithmetic.cpp
@@ -33,7 +33,7 @@ add_library(fb76_renderer
 target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm
-  PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::OIIO PkgConfig::FFTW3)
+  PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::FFTW3)
 
 # The arithmetic core once more per arithmetic mode (renderer/real.hpp, docs/accuracy.md): only
 # the subdivision and its entry point, each in the mode's own namespace, so that the modes add

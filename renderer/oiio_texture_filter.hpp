@@ -1,12 +1,13 @@
 // Today's reference filters, for comparison with the 1976 pyramid: OpenImageIO's TextureSystem
 // looking up a tiled, MIP-mapped copy of the texture (made with make_texture into a temporary
 // file, since the TextureSystem reads files), trilinear or anisotropic (its elliptical,
-// EWA-style lookup). The footprint's derivatives are passed as the per-pixel derivatives.
+// EWA-style lookup), through framebuffer/image_library.hpp. The footprint's derivatives are
+// passed as the per-pixel derivatives.
 #pragma once
 
-#include <filesystem>
 #include <memory>
 
+#include "framebuffer/image_library.hpp"
 #include "renderer/texture.hpp"
 #include "renderer/texture_filter.hpp"
 #include "renderer/texture_footprint.hpp"
@@ -23,8 +24,7 @@ class OiioTextureFilter {
   Real lookup(const Footprint& footprint, FilterStats& stats) const;
 
  private:
-  struct System;
-  std::unique_ptr<System> system_;
+  std::unique_ptr<MipmapTexture> mipmap_;
 };
 
 }  // namespace fb76

@@ -63,7 +63,7 @@ add_executable(fb76_tests
   fuzz/render_fuzzer.cpp
   fuzz/scene_fuzzer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO PkgConfig::FFTW3)
+target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::FFTW3)
 target_compile_definitions(fb76_tests PRIVATE
   FB76_FUZZ_REPLAY
   FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -100,7 +100,7 @@ if(FB76_VIEWER)
   add_executable(fb76_viewer_tests emu/viewer/viewer_window_test.cpp emu/viewer/orbit_window_test.cpp
                                   support/reference_tracer.cpp)
   target_include_directories(fb76_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fb76_viewer_tests PRIVATE fb76_view fb76_warnings GTest::gtest_main PkgConfig::OIIO)
+  target_link_libraries(fb76_viewer_tests PRIVATE fb76_view fb76_warnings GTest::gtest_main)
   target_compile_definitions(fb76_viewer_tests PRIVATE
     FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FB76_BINARY="$<TARGET_FILE:fb76>")

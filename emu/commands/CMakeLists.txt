@@ -26,7 +26,7 @@ add_library(fb76_commands
   time_ratio.cpp)
 target_link_libraries(fb76_commands
   PUBLIC fb76_emu fb76_reference CLI11::CLI11
-  PRIVATE fb76_warnings PkgConfig::OIIO)
+  PRIVATE fb76_warnings)
 
 add_executable(fb76 main.cpp)
 # Where the README and the set-up script say it is: build/PRESET/emu/fb76.

@@ -1,7 +1,5 @@
 #include "emu/commands/arithmetic_accuracy.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <numbers>
 
 #include "emu/band_scheduler.hpp"
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_export.hpp"
 #include "renderer/scene_reader.hpp"
@@ -156,11 +155,12 @@ void put(std::vector<std::uint8_t>& rgb, int width, int x, int y, Colour c) {
 constexpr Colour kOnlyThisMode{40, 220, 80}, kOnlyDouble{230, 40, 230}, kNeither{0, 0, 0};
 constexpr int kLegend = 64;  // rows below the picture for the colour bar and its labels
 
-void label(OIIO::ImageBuf& image, int x, int y, const std::string& s, const std::string& font,
-           OIIO::ImageBufAlgo::TextAlignX align) {
-  const float ink[3] = {0, 0, 0};
-  if (!OIIO::ImageBufAlgo::render_text(image, x, y, s, 14, font, ink, align))
-    throw FileError("cannot draw the error picture's text with the font " + font + ": " + image.geterror());
+void label(RgbImage& image, int x, int y, const std::string& s, const std::string& font, TextAlignX align) {
+  try {
+    image_library().draw_text(image, x, y, s, {font, 14, {0, 0, 0}, align, TextAlignY::baseline});
+  } catch (const ImageLibraryError& e) {
+    throw FileError("cannot draw the error picture's text with the font " + font + ": " + e.what());
+  }
 }
 
 std::string codes(double v) {
@@ -187,16 +187,13 @@ void write_error_picture(const ModeAccuracy& mode, const ModeAccuracy& double_mo
   for (int x = bar_x0; x < bar_x1; ++x)
     for (int y = bar_y0; y < bar_y1; ++y)
       put(rgb, width, x, y, diverging(2.0 * (x - bar_x0) / (bar_x1 - 1 - bar_x0) - 1));
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
-  OIIO::ImageBuf copy(image.spec());
-  copy.copy_pixels(image);
+  RgbImage image = RgbImage::from_bytes(width, height, rgb);
   const int text_y = bar_y1 + 16;
-  label(copy, bar_x0, text_y, codes(-scale) + " codes (nearer)", font, OIIO::ImageBufAlgo::TextAlignX::Left);
-  label(copy, width / 2, mode.film.height + 18, "depth: " + arithmetic_name(mode.arith) + " minus double", font,
-        OIIO::ImageBufAlgo::TextAlignX::Center);
-  label(copy, bar_x1, text_y, codes(scale) + " (farther)", font, OIIO::ImageBufAlgo::TextAlignX::Right);
-  copy.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, rgb.data());
-  export_png8(png, width, height, 3, rgb);
+  label(image, bar_x0, text_y, codes(-scale) + " codes (nearer)", font, TextAlignX::left);
+  label(image, width / 2, mode.film.height + 18, "depth: " + arithmetic_name(mode.arith) + " minus double", font,
+        TextAlignX::centre);
+  label(image, bar_x1, text_y, codes(scale) + " (farther)", font, TextAlignX::right);
+  export_png8(png, width, height, 3, image.bytes());
 }
 
 Scene shared_edge_scene(double extent) {

@@ -1,7 +1,5 @@
 #include "emu/commands/depth_study_command.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <array>
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "emu/commands/depth_study.hpp"
 #include "emu/commands/plot.hpp"
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_export.hpp"
 
@@ -62,10 +61,12 @@ void print_study() {
 
 constexpr int kGap = 4, kLeft = 150, kTop = 40;  // the tiles' spacing, the labels' margins
 
-void label(OIIO::ImageBuf& image, int x, int y, const std::string& s, const std::string& font) {
-  const float ink[3] = {0, 0, 0};
-  if (!OIIO::ImageBufAlgo::render_text(image, x, y, s, 13, font, ink))
-    throw FileError("cannot draw the study picture's text with the font " + font + ": " + image.geterror());
+void label(RgbImage& image, int x, int y, const std::string& s, const std::string& font) {
+  try {
+    image_library().draw_text(image, x, y, s, {font, 13});
+  } catch (const ImageLibraryError& e) {
+    throw FileError("cannot draw the study picture's text with the font " + font + ": " + e.what());
+  }
 }
 
 // Rows: the ranges; columns: the formats; white where the nearer surface shows at half a code
@@ -93,9 +94,7 @@ void write_study_picture(const std::filesystem::path& png, const std::string& fo
           rgb[o + 2] = shown ? 255 : 40;
         }
   }
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
-  OIIO::ImageBuf labelled(image.spec());
-  labelled.copy_pixels(image);
+  RgbImage labelled = RgbImage::from_bytes(width, height, rgb);
   const std::array<const char*, 4> heads{"16-bit linear", "24-bit linear", "32-bit linear", "16-bit 1/z"};
   for (std::size_t col = 0; col < heads.size(); ++col)
     label(labelled, kLeft + static_cast<int>(col) * (kStudyWidth + gap) + 4, kTop - 10, heads[col], font);
@@ -107,8 +106,7 @@ void write_study_picture(const std::filesystem::path& png, const std::string& fo
     label(labelled, 4, y + 24, kRanges[row].name, font);
     label(labelled, 4, y + 42, range, font);
   }
-  labelled.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, rgb.data());
-  export_png8(png, width, height, 3, rgb);
+  export_png8(png, width, height, 3, labelled.bytes());
 }
 
 }  // namespace

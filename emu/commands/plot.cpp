@@ -1,12 +1,10 @@
 #include "emu/commands/plot.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_export.hpp"
 
@@ -19,7 +17,7 @@ constexpr int kLeft = 96, kRight = 32, kTop = 56, kBottom = 72;
 constexpr int kFontSize = 16, kTitleSize = 18;
 constexpr int kMarkerRadius = 5;
 
-using Colour = std::array<float, 3>;
+using Colour = RgbImage::Colour;
 Colour colour(Rgb c) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f}; }
 
 int area_right(const ScatterPlot& p) { return p.width - kRight; }
@@ -31,61 +29,59 @@ std::string tick_text(double v) {
   return text;
 }
 
-void fill(OIIO::ImageBuf& image, int x0, int y0, int x1, int y1, Rgb c) {  // [x0, x1) x [y0, y1)
-  const Colour k = colour(c);
-  OIIO::ImageBufAlgo::fill(image, k, OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
-}
+void fill(RgbImage& image, int x0, int y0, int x1, int y1, Rgb c) { image.fill(x0, y0, x1, y1, colour(c)); }
 
-void text(OIIO::ImageBuf& image, const ScatterPlot& p, int x, int y, const std::string& s, int size,
-          OIIO::ImageBufAlgo::TextAlignX ax, OIIO::ImageBufAlgo::TextAlignY ay) {
-  const Colour k = colour(kPlotInk);
-  if (!OIIO::ImageBufAlgo::render_text(image, x, y, s, size, p.font, k, ax, ay))
-    throw FileError("cannot draw the plot's text with the font " + p.font + ": " + image.geterror() +
+void text(RgbImage& image, const ScatterPlot& p, int x, int y, const std::string& s, int size, TextAlignX ax,
+          TextAlignY ay) {
+  try {
+    image_library().draw_text(image, x, y, s, {p.font, size, colour(kPlotInk), ax, ay});
+  } catch (const ImageLibraryError& e) {
+    throw FileError("cannot draw the plot's text with the font " + p.font + ": " + e.what() +
                     " (the Debian package fonts-dejavu-core installs the default font)");
+  }
 }
 
 // The y axis's label, read from the bottom up: drawn level, then turned a quarter left.
-void vertical_text(OIIO::ImageBuf& image, const ScatterPlot& p, int centre_x, int centre_y, const std::string& s) {
-  const OIIO::ROI size = OIIO::ImageBufAlgo::text_size(s, kFontSize, p.font);
-  if (!size.defined()) throw FileError("cannot measure the plot's text with the font " + p.font);
-  OIIO::ImageBuf level(OIIO::ImageSpec(size.width() + 4, size.height() + 4, 3, OIIO::TypeDesc::FLOAT));
-  OIIO::ImageBufAlgo::fill(level, colour(kPlotBackground));
-  text(level, p, 2, 2 - size.ybegin, s, kFontSize, OIIO::ImageBufAlgo::TextAlignX::Left,
-       OIIO::ImageBufAlgo::TextAlignY::Baseline);
-  const OIIO::ImageBuf turned = OIIO::ImageBufAlgo::rotate270(level);
-  const int w = turned.spec().width, h = turned.spec().height;
-  OIIO::ImageBufAlgo::paste(image, centre_x - w / 2, centre_y - h / 2, 0, 0, turned);
+void vertical_text(RgbImage& image, const ScatterPlot& p, int centre_x, int centre_y, const std::string& s) {
+  TextBox size;
+  try {
+    size = image_library().measure_text(s, kFontSize, p.font);
+  } catch (const ImageLibraryError& e) {
+    throw FileError("cannot measure the plot's text with the font " + p.font + ": " + e.what());
+  }
+  RgbImage level(size.x1 - size.x0 + 4, size.y1 - size.y0 + 4, colour(kPlotBackground));
+  text(level, p, 2, 2 - size.y0, s, kFontSize, TextAlignX::left, TextAlignY::baseline);
+  const RgbImage turned = level.turned_left();
+  image.paste(centre_x - turned.width / 2, centre_y - turned.height / 2, turned);
 }
 
-void grid_and_ticks(OIIO::ImageBuf& image, const ScatterPlot& p) {
-  using OIIO::ImageBufAlgo::TextAlignX, OIIO::ImageBufAlgo::TextAlignY;
+void grid_and_ticks(RgbImage& image, const ScatterPlot& p) {
   for (int k = 0; k * p.x.step <= p.x.max * (1 + 1e-9); ++k) {
     const int x = plot_pixel(p, k * p.x.step, 0).x;
     fill(image, x, kTop, x + 1, area_bottom(p), kPlotGrid);
     fill(image, x, area_bottom(p), x + 1, area_bottom(p) + 6, kPlotInk);
-    text(image, p, x, area_bottom(p) + 10, tick_text(k * p.x.step), kFontSize, TextAlignX::Center, TextAlignY::Top);
+    text(image, p, x, area_bottom(p) + 10, tick_text(k * p.x.step), kFontSize, TextAlignX::centre, TextAlignY::top);
   }
   for (int k = 0; k * p.y.step <= p.y.max * (1 + 1e-9); ++k) {
     const int y = plot_pixel(p, 0, k * p.y.step).y;
     fill(image, kLeft, y, area_right(p), y + 1, kPlotGrid);
     fill(image, kLeft - 6, y, kLeft, y + 1, kPlotInk);
-    text(image, p, kLeft - 10, y, tick_text(k * p.y.step), kFontSize, TextAlignX::Right, TextAlignY::Center);
+    text(image, p, kLeft - 10, y, tick_text(k * p.y.step), kFontSize, TextAlignX::right, TextAlignY::centre);
   }
 }
 
-void axes_and_labels(OIIO::ImageBuf& image, const ScatterPlot& p) {
-  using OIIO::ImageBufAlgo::TextAlignX, OIIO::ImageBufAlgo::TextAlignY;
+void axes_and_labels(RgbImage& image, const ScatterPlot& p) {
   fill(image, kLeft - 1, kTop, kLeft + 1, area_bottom(p) + 1, kPlotInk);
   fill(image, kLeft - 1, area_bottom(p) - 1, area_right(p) + 1, area_bottom(p) + 1, kPlotInk);
-  text(image, p, (kLeft + area_right(p)) / 2, p.height - 8, p.x.label, kFontSize, TextAlignX::Center,
-       TextAlignY::Bottom);
+  text(image, p, (kLeft + area_right(p)) / 2, p.height - 8, p.x.label, kFontSize, TextAlignX::centre,
+       TextAlignY::bottom);
   vertical_text(image, p, 20, (kTop + area_bottom(p)) / 2, p.y.label);
-  text(image, p, p.width / 2, 12, p.title, kTitleSize, TextAlignX::Center, TextAlignY::Top);
+  text(image, p, p.width / 2, 12, p.title, kTitleSize, TextAlignX::centre, TextAlignY::top);
 }
 
 // Column by column across the plot area, each column filled between the line's heights at its
 // two edges (so a steep line stays joined), clipped to the area.
-void fitted_line(OIIO::ImageBuf& image, const ScatterPlot& p) {
+void fitted_line(RgbImage& image, const ScatterPlot& p) {
   const double per_column = p.x.max / (area_right(p) - kLeft);
   const auto row = [&p](double x) { return plot_pixel(p, 0, p.line->intercept + p.line->slope * x).y; };
   for (int c = kLeft; c < area_right(p); ++c) {
@@ -96,28 +92,27 @@ void fitted_line(OIIO::ImageBuf& image, const ScatterPlot& p) {
   }
 }
 
-void marker(OIIO::ImageBuf& image, Pixel at, Rgb c) {
+void marker(RgbImage& image, Pixel at, Rgb c) {
   const Colour k = colour(c);
   for (int dy = -kMarkerRadius; dy <= kMarkerRadius; ++dy)
     for (int dx = -kMarkerRadius; dx <= kMarkerRadius; ++dx)
-      if (dx * dx + dy * dy <= kMarkerRadius * kMarkerRadius) image.setpixel(at.x + dx, at.y + dy, k);
+      if (dx * dx + dy * dy <= kMarkerRadius * kMarkerRadius) image.set(at.x + dx, at.y + dy, k);
 }
 
-void legend(OIIO::ImageBuf& image, const ScatterPlot& p) {
-  using OIIO::ImageBufAlgo::TextAlignX, OIIO::ImageBufAlgo::TextAlignY;
+void legend(RgbImage& image, const ScatterPlot& p) {
   const int x = kLeft + 24, y = kTop + 20;
   int row = y;
   marker(image, {x, row}, kPointColour);
-  text(image, p, x + 16, row, p.points_label, kFontSize, TextAlignX::Left, TextAlignY::Center);
+  text(image, p, x + 16, row, p.points_label, kFontSize, TextAlignX::left, TextAlignY::centre);
   if (!p.second_points.empty()) {
     row += 25;
     marker(image, {x, row}, kSecondPointColour);
-    text(image, p, x + 16, row, p.second_label, kFontSize, TextAlignX::Left, TextAlignY::Center);
+    text(image, p, x + 16, row, p.second_label, kFontSize, TextAlignX::left, TextAlignY::centre);
   }
   if (!p.line) return;
   row += 25;
   fill(image, x - 10, row - 1, x + 10, row + 2, kLineColour);
-  text(image, p, x + 16, row, "least-squares line", kFontSize, TextAlignX::Left, TextAlignY::Center);
+  text(image, p, x + 16, row, "least-squares line", kFontSize, TextAlignX::left, TextAlignY::centre);
 }
 
 }  // namespace
@@ -143,17 +138,14 @@ Pixel plot_pixel(const ScatterPlot& p, double x, double y) {
 std::vector<std::uint8_t> draw_scatter_plot(const ScatterPlot& p) {
   if (!std::filesystem::exists(p.font))
     throw FileError("the plot's font " + p.font + " does not exist (the Debian package fonts-dejavu-core installs it)");
-  OIIO::ImageBuf image(OIIO::ImageSpec(p.width, p.height, 3, OIIO::TypeDesc::FLOAT));
-  OIIO::ImageBufAlgo::fill(image, colour(kPlotBackground));
+  RgbImage image(p.width, p.height, colour(kPlotBackground));
   grid_and_ticks(image, p);
   axes_and_labels(image, p);
   if (p.line) fitted_line(image, p);
   for (const PlotPoint& q : p.points) marker(image, plot_pixel(p, q.x, q.y), kPointColour);
   for (const PlotPoint& q : p.second_points) marker(image, plot_pixel(p, q.x, q.y), kSecondPointColour);
   legend(image, p);
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(p.width) * p.height * 3);
-  image.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, bytes.data());
-  return bytes;
+  return image.bytes();
 }
 
 void write_scatter_plot(const ScatterPlot& plot, const std::filesystem::path& png) {

@@ -1,12 +1,12 @@
 #include "framebuffer/picture_export.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
 #include "framebuffer/output_file.hpp"
+#include "support/picture_file.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fb76 {
@@ -22,24 +22,13 @@ Film ramp_film() {
   return film;
 }
 
-template <class T>
-std::vector<T> read_back(const std::filesystem::path& p, OIIO::TypeDesc type, OIIO::ImageSpec& spec) {
-  auto in = OIIO::ImageInput::open(p.string());
-  EXPECT_TRUE(in) << OIIO::geterror();
-  spec = in->spec();
-  std::vector<T> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, type, pixels.data()));
-  return pixels;
-}
-
 TEST(PictureExport, Png8HoldsTheDisplayBytes) {
   test::TempDir dir;
   const Film film = ramp_film();
   export_picture(film, {}, dir / "p.png");
-  OIIO::ImageSpec spec;
-  const auto pixels = read_back<std::uint8_t>(dir / "p.png", OIIO::TypeDesc::UINT8, spec);
-  EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT8);
-  EXPECT_EQ(pixels, film.display_bytes());
+  const test::PictureFile file = test::read_picture_file(dir / "p.png");
+  EXPECT_EQ(file.layout.type, PixelType::u8);
+  EXPECT_EQ(file.integers<std::uint8_t>(), film.display_bytes());
 }
 
 TEST(PictureExport, Png16AndTiffHoldTheIntensityWords) {
@@ -48,10 +37,9 @@ TEST(PictureExport, Png16AndTiffHoldTheIntensityWords) {
   export_picture(film, {}, dir / "p.png", 16);
   export_picture(film, {}, dir / "p.tif");
   for (const char* name : {"p.png", "p.tif"}) {
-    OIIO::ImageSpec spec;
-    const auto pixels = read_back<std::uint16_t>(dir / name, OIIO::TypeDesc::UINT16, spec);
-    EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT16) << name;
-    EXPECT_EQ(pixels, film.intensity) << name;
+    const test::PictureFile file = test::read_picture_file(dir / name);
+    EXPECT_EQ(file.layout.type, PixelType::u16) << name;
+    EXPECT_EQ(file.integers<std::uint16_t>(), film.intensity) << name;
   }
 }
 
@@ -59,13 +47,20 @@ TEST(PictureExport, ExrHasIntensityAndDepthChannels) {
   test::TempDir dir;
   const Film film = ramp_film();
   export_picture(film, {10.0, 14.0}, dir / "p.exr");
-  OIIO::ImageSpec spec;
-  const auto pixels = read_back<float>(dir / "p.exr", OIIO::TypeDesc::FLOAT, spec);
-  ASSERT_EQ(spec.nchannels, 2);
-  EXPECT_EQ(spec.channelnames[0], "Y");
-  EXPECT_EQ(spec.channelnames[1], "Z");
-  EXPECT_FLOAT_EQ(spec.get_float_attribute("fb76:near"), 10.0f);
-  EXPECT_FLOAT_EQ(spec.get_float_attribute("fb76:far"), 14.0f);
+  const test::PictureFile file = test::read_picture_file(dir / "p.exr");
+  const std::vector<float>& pixels = file.values;
+  ASSERT_EQ(file.layout.channels, 2);
+  EXPECT_EQ(file.layout.type, PixelType::f32);
+  EXPECT_EQ(file.layout.channel_names, (std::vector<std::string>{"Y", "Z"}));
+  EXPECT_EQ(file.layout.z_channel, 1);
+  const auto attribute = [&file](const std::string& name) {
+    for (const auto& [key, value] : file.layout.attributes)
+      if (key == name) return value;
+    ADD_FAILURE() << "no attribute " << name;
+    return 0.0f;
+  };
+  EXPECT_FLOAT_EQ(attribute("fb76:near"), 10.0f);
+  EXPECT_FLOAT_EQ(attribute("fb76:far"), 14.0f);
   for (std::size_t i = 0; i < film.intensity.size(); ++i) {
     ASSERT_EQ(IntensityWord::from_real(pixels[2 * i]).bits(), film.intensity[i]);
     ASSERT_EQ(std::lround(pixels[2 * i + 1] * DepthMapping::kTopCode), film.depth[i]);
@@ -81,8 +76,7 @@ TEST(PictureExport, ExrDepthAgreesWithTheDepthMapping) {
   Film film(static_cast<int>(codes.size()), 1);
   film.depth = codes;
   export_picture(film, mapping, dir / "z.exr");
-  OIIO::ImageSpec spec;
-  const auto pixels = read_back<float>(dir / "z.exr", OIIO::TypeDesc::FLOAT, spec);
+  const std::vector<float> pixels = test::read_picture_file(dir / "z.exr").values;
   for (std::size_t i = 0; i < codes.size(); ++i) {
     const double z = pixels[2 * i + 1];
     EXPECT_NEAR(mapping.near + z * (mapping.far - mapping.near), mapping.decode(DepthWord::from_bits(codes[i])),

@@ -2,13 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
@@ -85,7 +84,7 @@ TEST(PictureImport, AFileShorterThanItsClaimIsOneLineOfErrorAndLeavesNoneBehind)
     const std::string what = error_of(path);
     EXPECT_EQ(what.rfind(path.string() + ": cannot read the picture: ", 0), 0u) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    EXPECT_EQ(OIIO::geterror(), "") << "an error left pending in OpenImageIO";
+    EXPECT_EQ(image_library().pending_error(), "") << "an error left pending in OpenImageIO";
   }
   // Found before OpenImageIO reads it, whose PNG reader leaks when a file ends early.
   EXPECT_NE(error_of(truncated).find(": the PNG file is truncated: it ends inside its IDAT chunk, at byte 300 of "),

@@ -1,6 +1,5 @@
 // What `fb76 fidelity` computes: the least-squares line, the ratio of two jobs' times and its
 // range over the cost table, the plot's picture, and the command as a user runs it.
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "emu/commands/plot.hpp"
 #include "emu/commands/time_ratio.hpp"
 #include "framebuffer/output_file.hpp"
+#include "support/picture_file.hpp"
 #include "support/program.hpp"
 #include "support/temp_dir.hpp"
 
@@ -166,13 +166,8 @@ struct Picture {
 };
 
 Picture read_png(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) return {};
-  const OIIO::ImageSpec& spec = in->spec();
-  Picture p{spec.width, spec.height, spec.nchannels, {}};
-  p.bytes.resize(static_cast<std::size_t>(p.width) * p.height * p.channels);
-  in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::UINT8, p.bytes.data());
-  return p;
+  const test::PictureFile file = test::read_picture_file(path);
+  return {file.layout.width, file.layout.height, file.layout.channels, file.integers<std::uint8_t>()};
 }
 
 TEST(FidelityPlot, ThePngShowsThePointsAndTheLineWhereTheyBelong) {

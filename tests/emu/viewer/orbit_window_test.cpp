@@ -2,7 +2,6 @@
 // a scripted orbit of N steps gives N distinct pictures, each equal to `fb76 render` of the
 // camera it prints, the window's own pixels show the last of them, and it reports a rate.
 // The rate is only checked to be a number above 0: speed is measured in benchmarks, not here.
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -14,6 +13,7 @@
 
 #include "emu/viewer/viewport.hpp"
 #include "support/display.hpp"
+#include "support/picture_file.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
 #include "support/temp_dir.hpp"
@@ -29,14 +29,13 @@ struct Picture {
 
 Picture read_picture(const std::filesystem::path& path) {
   Picture p;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    ADD_FAILURE() << "cannot read " << path << ": " << OIIO::geterror();
-    return p;
+  try {
+    const test::PictureFile file = test::read_picture_file(path);
+    p.width = file.layout.width, p.height = file.layout.height, p.channels = file.layout.channels;
+    p.bytes = file.integers<std::uint8_t>();
+  } catch (const ImageLibraryError& e) {
+    ADD_FAILURE() << "cannot read " << path << ": " << e.what();
   }
-  p.width = in->spec().width, p.height = in->spec().height, p.channels = in->spec().nchannels;
-  p.bytes.resize(static_cast<std::size_t>(p.width) * p.height * p.channels);
-  in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::UINT8, p.bytes.data());
   return p;
 }
 

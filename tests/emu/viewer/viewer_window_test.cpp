@@ -1,6 +1,5 @@
 // The viewer in a real window (ctest runs this binary under xvfb-run, Mesa llvmpipe): the
 // window's own pixels, read back by the viewer's screenshot, against the memory.
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -27,6 +26,7 @@
 #include "renderer/scene_reader.hpp"
 #include "emu/dump_description.hpp"
 #include "support/display.hpp"
+#include "support/picture_file.hpp"
 #include "support/program.hpp"
 #include "support/scenes.hpp"
 #include "support/started_program.hpp"
@@ -47,15 +47,15 @@ struct Screenshot {
 
 Screenshot read_png(const std::filesystem::path& path) {
   Screenshot s;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    ADD_FAILURE() << "cannot read " << path << ": " << OIIO::geterror();
-    return s;
+  try {
+    const test::PictureFile file = test::read_picture_file(path);
+    if (file.layout.channels != 3) ADD_FAILURE() << path << ": expected 3 channels, not " << file.layout.channels;
+    s.width = file.layout.width;
+    s.height = file.layout.height;
+    s.rgb = file.integers<std::uint8_t>();
+  } catch (const ImageLibraryError& e) {
+    ADD_FAILURE() << "cannot read " << path << ": " << e.what();
   }
-  s.width = in->spec().width;
-  s.height = in->spec().height;
-  s.rgb.resize(static_cast<std::size_t>(s.width) * s.height * 3);
-  in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, s.rgb.data());
   return s;
 }
 

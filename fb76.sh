@@ -68,7 +68,7 @@ run_tests() {
     ctest --preset tsan -j2 -L threads
   elif [ "$preset" = asan ]; then
     # The sanitizers look for memory errors and undefined behaviour in the code the tests reach.
-    # Four long tests (20 to 45 s each under AddressSanitizer) reach nothing the rest do not: the
+    # Four long tests (13 to 32 s each under AddressSanitizer) reach nothing the rest do not: the
     # texture-aliasing measurement on two patterns (the filters, which the texture-filter tests
     # cover), fidelity's quick run (the clock and the plot, covered by their own tests) and the
     # address map swept over whole dumps (covered by the console's other tests). The release run

@@ -91,8 +91,14 @@ class ImageLibrary {
   virtual std::string pending_error() const = 0;
 };
 
+// The module's one entry. Its name carries the version of these classes: a module built from
+// other declarations is refused by name rather than called through a different vtable.
+inline constexpr const char* kImageLibraryEntry = "fb76_image_library_v1";
+
 // The library, loaded at the first call (from any thread). Throws ImageLibraryError when the
-// module cannot be loaded, saying which file and why.
+// module cannot be loaded, saying which files were tried and why.
+// Errors thrown inside the module are caught here by type: libstdc++ matches a type_info by
+// its name, so the module's copy of ImageLibraryError is the program's.
 const ImageLibrary& image_library();
 
 }  // namespace fb76

@@ -69,6 +69,8 @@ class OiioReader final : public ImageReader {
       : in_(std::move(in)), y_origin_(y_origin), layout_(layout_of(in_->spec())) {}
   const ImageLayout& layout() const override { return layout_; }
   void read_rows(int y0, int y1, int channels, float* out) override {
+    if (layout_.tiled && (y0 != 0 || y1 != layout_.height))
+      throw ImageLibraryError("a tiled picture is read whole, not rows " + std::to_string(y0) + " to " + std::to_string(y1));
     const bool ok = layout_.tiled ? in_->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, out)
                                   : in_->read_scanlines(0, 0, y_origin_ + y0, y_origin_ + y1, 0, 0, channels,
                                                         OIIO::TypeDesc::FLOAT, out);
@@ -188,7 +190,7 @@ class OiioImageLibrary final : public ImageLibrary {
 
   TextBox measure_text(const std::string& text, int size, const std::string& font) const override {
     const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size, font);
-    if (!box.defined()) throw ImageLibraryError("cannot measure text with the font " + font + ": " + first_line(OIIO::geterror()));
+    if (!box.defined()) throw ImageLibraryError(first_line(OIIO::geterror()));
     return {box.xbegin, box.ybegin, box.xend, box.yend};
   }
 
@@ -203,8 +205,8 @@ class OiioImageLibrary final : public ImageLibrary {
 
 }  // namespace fb76
 
-// The module's one entry, looked up by name.
-extern "C" __attribute__((visibility("default"))) const fb76::ImageLibrary* fb76_image_library() {
+// The module's one entry, looked up by name (fb76::kImageLibraryEntry).
+extern "C" __attribute__((visibility("default"))) const fb76::ImageLibrary* fb76_image_library_v1() {
   static const fb76::OiioImageLibrary library;
   return &library;
 }

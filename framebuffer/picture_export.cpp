@@ -52,10 +52,21 @@ std::string encode_exr(const Film& film, const DepthMapping& depth, const std::f
   return encode_with_library(path, layout, pixels.data());
 }
 
+// A picture named is one to encode: the library is loaded now, before any work, so that a
+// module that cannot load fails the run at its start.
+void check_library(const std::filesystem::path& path) {
+  try {
+    image_library();
+  } catch (const ImageLibraryError& e) {
+    throw FileError(path.string() + ": cannot write: " + e.what());
+  }
+}
+
 }  // namespace
 
 void check_picture_name(const std::filesystem::path& path, std::optional<int> bits) {
   const Container container = container_of(path);
+  check_library(path);
   if (bits && *bits != 8 && *bits != 16)
     throw OutputRefused(path.string() + ": bits per pixel must be 8 or 16, not " + std::to_string(*bits));
   if (bits && container == Container::exr)
@@ -85,6 +96,7 @@ void export_picture(const Film& film, const DepthMapping& depth, const std::file
 
 void check_png_name(const std::filesystem::path& path) {
   if (container_of(path) != Container::png) throw OutputRefused(path.string() + ": expected a .png file name");
+  check_library(path);
 }
 
 std::string encode_png8(const std::filesystem::path& path, int width, int height, int channels,

@@ -1,7 +1,7 @@
 // A scatter plot of measured points and a fitted straight line, with axes from zero and tick
-// labels, drawn with OpenImageIO and written as a PNG (atomically, as every output of fb76):
-// the picture of docs/fidelity.md. Text needs a TrueType font file; the default is the one the
-// Debian package fonts-dejavu-core installs (./fb76.sh installs it).
+// labels, drawn on an RgbImage, lettered by OpenImageIO and written as a PNG (atomically, as
+// every output of fb76): the picture of docs/fidelity.md. Text needs a TrueType font file; the
+// default is the one the Debian package fonts-dejavu-core installs (./fb76.sh installs it).
 #pragma once
 
 #include <cstdint>

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "framebuffer/image_library.hpp"
+
 namespace fb76::fuzz {
 
 // The targets, each an input's whole run (tests/fuzz/*_fuzzer.cpp): the normal suite replays
@@ -36,7 +38,13 @@ std::filesystem::path write_part(const char* name, std::string_view bytes);
 #ifdef FB76_FUZZ_REPLAY
 #define FB76_FUZZ_TARGET(function)
 #else
+// The image library is loaded before the first input, outside the targets' catch of FileError:
+// a module that cannot load ends the run instead of hiding every picture reader from it.
 #define FB76_FUZZ_TARGET(function)                                                   \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) {                                \
+    fb76::image_library();                                                            \
+    return 0;                                                                         \
+  }                                                                                   \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
     return fb76::fuzz::function(data, size);                                          \
   }

@@ -112,7 +112,10 @@ fuzz_target() {
   # of this run's on a tmpfs where there is one (several times faster than a disk), removed
   # afterwards (libFuzzer ends without running destructors).
   tmp=$(mktemp -d "$([ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/fb76-fuzz.XXXXXX")
-  if TMPDIR="$tmp" nice -n 10 "build/asan/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -runs=1000000 -timeout=25 \
+  # intercept_tls_get_addr=0: as in the asan test preset (CMakePresets.json, docs/robustness.md),
+  # LeakSanitizer's tracer must not read the image module's dynamic TLS as glibc 2.19's.
+  if TMPDIR="$tmp" LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS }intercept_tls_get_addr=0" \
+       nice -n 10 "build/asan/tests/fuzz/fb76_fuzz_$target" -max_total_time="$seconds" -runs=1000000 -timeout=25 \
        -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build/fuzz/findings/$target/" \
        "build/fuzz/corpus/$target" "build/fuzz/seeds/$target" > "$log" 2>&1; then
     grep -E '^stat::number_of_executed_units' "$log" | sed "s/^/  $target: /" || true

@@ -1,5 +1,7 @@
 #include "emu/frame_buffer_device.hpp"
 
+#include <algorithm>
+
 namespace fb76 {
 
 namespace {
@@ -48,11 +50,41 @@ std::uint32_t FrameBufferDevice::word_address() const {
   return (static_cast<std::uint32_t>((cs_ & kCsXa) >> kCsXaShift) << 16) | wa_;
 }
 
+void FrameBufferDevice::set_word_address(std::uint32_t address) {
+  const std::uint32_t a = address % kAddressWords;
+  wa_ = static_cast<std::uint16_t>(a & 0xFFFF);
+  cs_ = static_cast<std::uint16_t>((cs_ & ~kCsXa) | ((a >> 16) << kCsXaShift));
+}
+
 void FrameBufferDevice::advance() {
-  if (!(cs_ & kCsInc)) return;
-  const std::uint32_t next = (word_address() + 1) % kAddressWords;
-  wa_ = static_cast<std::uint16_t>(next & 0xFFFF);
-  cs_ = static_cast<std::uint16_t>((cs_ & ~kCsXa) | ((next >> 16) << kCsXaShift));
+  if (cs_ & kCsInc) set_word_address(word_address() + 1);
+}
+
+std::size_t FrameBufferDevice::block_room(ByteAddress address, std::size_t wanted) const {
+  if (address != kFBDB || !(cs_ & kCsInc) || memory_.monitored()) return 0;
+  const std::uint32_t at = word_address();
+  if (at >= memory_.size_words()) return 0;
+  return std::min<std::size_t>({wanted, memory_.size_words() - at, kAddressWords - at});
+}
+
+void FrameBufferDevice::write_run(ByteAddress address, std::span<const std::uint16_t> words) {
+  const std::size_t block = block_room(address, words.size());
+  if (block > 0) {
+    memory_.write_run(2 * word_address(), words.first(block));
+    count().data_writes += block;
+    set_word_address(word_address() + static_cast<std::uint32_t>(block));
+  }
+  UnibusDevice::write_run(address, words.subspan(block));  // the rest a cycle at a time (a trap)
+}
+
+void FrameBufferDevice::read_run(ByteAddress address, std::span<std::uint16_t> words) {
+  const std::size_t block = block_room(address, words.size());
+  if (block > 0) {
+    memory_.read_run(2 * word_address(), words.first(block));
+    count().data_reads += block;
+    set_word_address(word_address() + static_cast<std::uint32_t>(block));
+  }
+  UnibusDevice::read_run(address, words.subspan(block));
 }
 
 std::uint16_t FrameBufferDevice::read(ByteAddress address) {

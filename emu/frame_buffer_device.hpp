@@ -74,6 +74,10 @@ class FrameBufferDevice : public UnibusDevice {
   std::uint16_t read(ByteAddress address) override;
   void write(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) override;
   void reset() override;
+  // Runs at FBDB with auto-increment on, in an unwatched memory, move the words in blocks:
+  // the same words, registers and counts as one cycle at a time, which every other run takes.
+  void write_run(ByteAddress address, std::span<const std::uint16_t> words) override;
+  void read_run(ByteAddress address, std::span<std::uint16_t> words) override;
 
   // Which part of the job the coming transfers belong to (set by the band program).
   void set_use(BusUse use) { use_ = use; }
@@ -84,7 +88,12 @@ class FrameBufferDevice : public UnibusDevice {
 
  private:
   std::uint32_t word_address() const;
+  void set_word_address(std::uint32_t address);  // modulo the 19 bits of XA:WA
   void advance();
+  // How many words from the current address a block may move: none when the run must go a
+  // cycle at a time (another register, no auto-increment, a watched memory), and never past
+  // the memory's end (where the next cycle traps) nor across the wrap of the 19-bit address.
+  std::size_t block_room(ByteAddress address, std::size_t wanted) const;
   DeviceTransfers& count() { return transfers_[static_cast<std::size_t>(use_)]; }
 
   Memory& memory_;

@@ -1,5 +1,9 @@
 #include "emu/frame_buffer_driver.hpp"
 
+#include <algorithm>
+#include <array>
+#include <span>
+
 namespace fb76 {
 
 FrameBufferDriver::FrameBufferDriver(Unibus& bus, const BandLayout& layout)
@@ -39,20 +43,26 @@ void FrameBufferDriver::write_intensity(int x, int line, std::uint16_t word) {
 // only as "somewhere else", so it loads the registers again before the next access.
 void FrameBufferDriver::fill(ByteAddress first, std::size_t words, std::uint16_t word) {
   select(first, true);
-  for (std::size_t k = 0; k < words; ++k) bus_.write_word(kFBDB, word);
+  std::array<std::uint16_t, 1024> same;  // the program's loop, a bus run at a time
+  same.fill(word);
+  for (std::size_t done = 0; done < words;) {
+    const std::size_t n = std::min(same.size(), words - done);
+    bus_.write_run(kFBDB, std::span(same).first(n));
+    done += n;
+  }
   known_ = false;
 }
 
 void FrameBufferDriver::write_run(ByteAddress first, const std::vector<std::uint16_t>& words) {
   select(first, true);
-  for (const std::uint16_t w : words) bus_.write_word(kFBDB, w);
+  bus_.write_run(kFBDB, words);
   known_ = false;
 }
 
 std::vector<std::uint16_t> FrameBufferDriver::read_run(ByteAddress first, std::size_t words) {
   select(first, true);
   std::vector<std::uint16_t> out(words);
-  for (std::uint16_t& w : out) w = bus_.read_word(kFBDB);
+  bus_.read_run(kFBDB, out);
   known_ = false;
   return out;
 }

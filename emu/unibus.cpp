@@ -37,6 +37,26 @@ void Unibus::write_byte(ByteAddress address, std::uint8_t value) {
                            high ? 0xFF00 : 0x00FF);
 }
 
+void Unibus::write_run(ByteAddress address, std::span<const std::uint16_t> words) {
+  if (words.empty()) return;
+  if (address & 1u) throw OddAddressTrap(address);
+  device_at(address).write_run(address, words);
+}
+
+void Unibus::read_run(ByteAddress address, std::span<std::uint16_t> words) {
+  if (words.empty()) return;
+  if (address & 1u) throw OddAddressTrap(address);
+  device_at(address).read_run(address, words);
+}
+
+void UnibusDevice::write_run(ByteAddress address, std::span<const std::uint16_t> words) {
+  for (const std::uint16_t w : words) write(address, w, 0xFFFF);
+}
+
+void UnibusDevice::read_run(ByteAddress address, std::span<std::uint16_t> words) {
+  for (std::uint16_t& w : words) w = read(address);
+}
+
 void Unibus::init() {
   for (UnibusDevice* d : devices_) d->reset();
 }

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ class UnibusDevice {
   virtual void write(ByteAddress address, std::uint16_t value, std::uint16_t lane_mask) = 0;
   // The bus's INIT signal: every register to its power-up value.
   virtual void reset() = 0;
+  // A run of word cycles at one register: DATO of each word in turn, or DATI into each, exactly
+  // as that many write() or read() calls (the program's loops over a data register). A device
+  // may do them faster; these do them one by one.
+  virtual void write_run(ByteAddress address, std::span<const std::uint16_t> words);
+  virtual void read_run(ByteAddress address, std::span<std::uint16_t> words);
 };
 
 class Unibus {
@@ -42,6 +48,9 @@ class Unibus {
   std::uint16_t read_word(ByteAddress address);                  // DATI
   void write_word(ByteAddress address, std::uint16_t value);     // DATO
   void write_byte(ByteAddress address, std::uint8_t value);      // DATOB
+  // A run of DATO (DATI) cycles at one address: the same as write_word (read_word) of each word.
+  void write_run(ByteAddress address, std::span<const std::uint16_t> words);
+  void read_run(ByteAddress address, std::span<std::uint16_t> words);
   void init();  // INIT: resets every device
 
   const std::vector<UnibusDevice*>& devices() const { return devices_; }

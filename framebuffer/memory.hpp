@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -76,6 +77,13 @@ class Memory {
 
   // Watches the reads and writes from now on (nullptr: none). Set it before the writing thread starts.
   void set_monitor(BusMonitor* monitor) { monitor_ = monitor; }
+  bool monitored() const { return monitor_ != nullptr; }
+
+  // Word cycles at consecutive addresses from `first`, each counted and watched as write_word
+  // (read_word) would, but checked once: the run must lie inside the memory. For a device's
+  // auto-incremented runs (emu/frame_buffer_device.hpp).
+  void write_run(ByteAddress first, std::span<const std::uint16_t> words);
+  void read_run(ByteAddress first, std::span<std::uint16_t> words);
 
  private:
   WordIndex checked_index(ByteAddress address) const;
@@ -96,6 +104,30 @@ inline WordIndex Memory::checked_index(ByteAddress address) const {
   if (address & 1u) throw OddAddressTrap(address);
   if (address >= size_bytes()) throw BusTimeoutTrap(address);
   return address >> 1;
+}
+
+inline void Memory::write_run(ByteAddress first, std::span<const std::uint16_t> words) {
+  if (words.empty()) return;
+  checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));  // the last word
+  if (monitor_) {
+    for (std::size_t k = 0; k < words.size(); ++k) write_word(first + 2 * static_cast<ByteAddress>(k), words[k]);
+    return;
+  }
+  std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
+  for (const std::uint16_t w : words) (at++)->store(w, std::memory_order_relaxed);
+  writes_.store(writes_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);
+}
+
+inline void Memory::read_run(ByteAddress first, std::span<std::uint16_t> words) {
+  if (words.empty()) return;
+  checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));
+  if (monitor_) {
+    for (std::size_t k = 0; k < words.size(); ++k) words[k] = read_word(first + 2 * static_cast<ByteAddress>(k));
+    return;
+  }
+  const std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
+  for (std::uint16_t& w : words) w = (at++)->load(std::memory_order_relaxed);
+  reads_.store(reads_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);
 }
 
 // Only the renderer thread counts, so a load and a store (no locked read-modify-write) suffice.

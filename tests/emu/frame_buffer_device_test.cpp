@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <string>
+#include <vector>
+
 #include "emu/band_scheduler.hpp"
 #include "emu/frame_buffer_driver.hpp"
 #include "renderer/scene_reader.hpp"
@@ -94,6 +98,104 @@ TEST(FrameBufferDevice, ATransferPastTheMemoryTrapsAndChangesNothing) {
   b.bus.write_word(kFBCS, 2 << kCsXaShift);  // word 0400000: byte 01000000, past 256 KiB
   EXPECT_THROW(b.bus.write_word(kFBDB, 1), BusTimeoutTrap);
   for (WordIndex w = 0; w < b.memory.size_words(); w += 4099) EXPECT_EQ(b.memory.peek(w), 0);
+}
+
+// What a run of transfers leaves behind: every word, the registers, the counts.
+struct Outcome {
+  std::vector<std::uint16_t> words;
+  std::uint16_t cs = 0, wa = 0;
+  DeviceTransfers transfers;
+  MemoryCounters memory;
+  bool trapped = false;
+  std::vector<std::uint16_t> read;
+};
+
+Outcome outcome(Bench& b, bool trapped, std::vector<std::uint16_t> read = {}) {
+  Outcome o{{}, 0, 0, b.device.total_transfers(), b.memory.counters(), trapped, std::move(read)};
+  for (WordIndex w = 0; w < b.memory.size_words(); ++w) o.words.push_back(b.memory.peek(w));
+  o.cs = b.bus.read_word(kFBCS), o.wa = b.bus.read_word(kFBWA);
+  return o;
+}
+
+void expect_same(const Outcome& run, const Outcome& cycles, const std::string& what) {
+  EXPECT_EQ(run.trapped, cycles.trapped) << what;
+  EXPECT_EQ(run.cs, cycles.cs) << what;
+  EXPECT_EQ(run.wa, cycles.wa) << what;
+  EXPECT_EQ(run.transfers.data_writes, cycles.transfers.data_writes) << what;
+  EXPECT_EQ(run.transfers.data_reads, cycles.transfers.data_reads) << what;
+  EXPECT_EQ(run.transfers.total(), cycles.transfers.total()) << what;
+  EXPECT_EQ(run.memory.word_writes, cycles.memory.word_writes) << what;
+  EXPECT_EQ(run.memory.word_reads, cycles.memory.word_reads) << what;
+  EXPECT_EQ(run.read, cycles.read) << what;
+  EXPECT_TRUE(run.words == cycles.words) << what << ": the memory differs";
+}
+
+// A run at FBDB (the band program's clears, spooling and display load) moves words in blocks;
+// it must leave what the same transfers one cycle at a time leave: inside the memory, across
+// its end (where the cycle traps), without auto-increment, and in a watched memory.
+TEST(FrameBufferDevice, ARunLeavesWhatItsCyclesOneByOneLeave) {
+  struct Case {
+    const char* what;
+    std::uint16_t cs, wa;
+    std::size_t words;
+    bool watched;
+  };
+  const Case cases[] = {
+      {"inside", kCsInc, 0123, 3000, false},
+      {"across XA", kCsInc, 0177000, 2000, false},
+      {"across the end", kCsInc | (1 << kCsXaShift), 0177700, 0200, false},
+      {"past the end", kCsInc | (2 << kCsXaShift), 0, 10, false},
+      {"no increment", 0, 0456, 50, false},
+      {"watched", kCsInc, 0700, 300, true},
+  };
+  struct Counter : BusMonitor {  // every cycle the monitor sees: write or read, address, word
+    std::vector<std::array<std::uint32_t, 3>> events;
+    void before_write(ByteAddress a, std::uint16_t, std::uint16_t w) override { events.push_back({0, a, w}); }
+    void after_read(ByteAddress a, std::uint16_t w) override { events.push_back({1, a, w}); }
+  };
+  for (const Case& c : cases) {
+    std::vector<std::uint16_t> words(c.words);
+    for (std::size_t k = 0; k < words.size(); ++k) words[k] = static_cast<std::uint16_t>(k * 40503u + 7);
+    for (const bool reading : {false, true}) {
+      const std::string what = std::string(c.what) + (reading ? ", read" : ", written");
+      Bench by_run, by_cycles;
+      Counter run_watch, cycle_watch;
+      for (Bench* b : {&by_run, &by_cycles})
+        for (WordIndex w = 0; w < b->memory.size_words(); w += 3) b->memory.poke(w, static_cast<std::uint16_t>(w));
+      if (c.watched) {
+        by_run.memory.set_monitor(&run_watch);
+        by_cycles.memory.set_monitor(&cycle_watch);
+      }
+      for (Bench* b : {&by_run, &by_cycles}) b->bus.write_word(kFBCS, c.cs), b->bus.write_word(kFBWA, c.wa);
+      bool run_trapped = false, cycles_trapped = false;
+      std::vector<std::uint16_t> run_read(reading ? c.words : 0), cycles_read;
+      try {
+        if (reading)
+          by_run.bus.read_run(kFBDB, run_read);
+        else
+          by_run.bus.write_run(kFBDB, words);
+      } catch (const BusTimeoutTrap&) {
+        run_trapped = true;
+      }
+      try {
+        for (const std::uint16_t w : words) {
+          if (reading)
+            cycles_read.push_back(by_cycles.bus.read_word(kFBDB));
+          else
+            by_cycles.bus.write_word(kFBDB, w);
+        }
+      } catch (const BusTimeoutTrap&) {
+        cycles_trapped = true;
+      }
+      // A trapped read run leaves its words unread; compare the ones read before the trap.
+      if (reading && run_trapped) run_read.resize(cycles_read.size());
+      by_run.memory.set_monitor(nullptr), by_cycles.memory.set_monitor(nullptr);
+      expect_same(outcome(by_run, run_trapped, run_read), outcome(by_cycles, cycles_trapped, cycles_read), what);
+      EXPECT_EQ(run_watch.events, cycle_watch.events) << what;
+      const bool ends_past = std::string(c.what) == "past the end" || std::string(c.what) == "across the end";
+      EXPECT_EQ(run_trapped, ends_past) << what;
+    }
+  }
 }
 
 TEST(FrameBufferDevice, ThePixelProtocolLoadsTheAddressOnlyWhenItChanges) {

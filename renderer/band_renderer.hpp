@@ -46,14 +46,20 @@ class BandPatches {
   // `index` is what the hooks are told; `patch` must outlive the call only.
   void draw(std::size_t index, const ScreenPatchEntry& patch);
   // The scene's own patches, in scene order. With more than one thread they are subdivided
-  // ahead on the host, each with the visits the pool may still have for it, and stored on this
-  // thread in scene order; one whose work would differ under the bound that draw() gives it is
-  // subdivided again here, so the stores and counts are those of one thread.
+  // ahead on the host, each with the visits the pool may still have for it (one whose work would
+  // differ under the bound that draw() gives it is subdivided again here), then the fragments
+  // that will pass their depth tests are shaded on the threads, and all are stored on this
+  // thread in scene order: the stores and counts are those of one thread.
   void draw_all(unsigned threads);
 
  private:
   struct Stores;
   struct Work;
+  struct Ahead;
+  void forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Work& work) const;
+  void shade_ahead(Ahead& ahead, unsigned threads) const;
+  void settle(Ahead& ahead, std::size_t chunk);
+  void store_ahead(Ahead& ahead);
   bool culled(const ScreenPatchEntry& patch) const;
   void begin(std::size_t index);
   std::uint64_t allowance() const;  // what the next patch may visit (work_bound.hpp)
@@ -67,6 +73,7 @@ class BandPatches {
   RenderStats& stats_;
   const RenderHooks& hooks_;
   std::uint64_t pool_;
+  std::uint64_t pool_used_;  // of the pool, by the patches subdivided so far (in scene order)
   std::unique_ptr<Stores> stores_;
 };
 

@@ -18,10 +18,12 @@ namespace fb76 {
 
 // Runs make(i, work) for every i in [0, count) on `threads` threads, the caller's among them,
 // and use(i, work) on the calling thread in the order of i, each as soon as its work is made.
-// At most 2 x threads works are made ahead of the one in use, and a work once used goes to
-// `spare` (the caller's, kept from call to call) for a later make, which gets it after
-// work.reset(): the works' buffers keep their room, so the bands and pictures of a run do not
-// grow (and copy, and fault in) new ones for every patch.
+// At most 2 x threads works are made ahead of the one in use. `use` gets the work's owner and
+// may keep the work (by moving it out) until it hands it back through its third argument,
+// recycle(std::move(work)); a work it leaves goes back at once. Works handed back go to `spare`
+// (the caller's, kept from call to call) for a later make, which gets them after work.reset():
+// the works' buffers keep their room, so the bands and pictures of a run do not grow (and copy,
+// and fault in) new ones for every patch.
 // What make throws is thrown by the caller when it reaches that work; what use throws stops the
 // others after the work they are making.
 template <class Work, class Make, class Use>
@@ -79,6 +81,11 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     return true;
   };
 
+  const auto recycle = [&](std::unique_ptr<Work> work) {
+    const std::lock_guard lock(mutex);
+    spare.push_back(std::move(work));
+  };
+
   // Joined before the slots go, also when `use` throws: the helpers stop at their next claim.
   struct Helpers {
     std::mutex& mutex;
@@ -108,10 +115,10 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     const std::exception_ptr error = slots[i].error;
     lock.unlock();
     if (error) std::rethrow_exception(error);
-    use(i, *work);
+    use(i, work, recycle);
+    if (work) recycle(std::move(work));
     {
       const std::lock_guard keep(mutex);
-      spare.push_back(std::move(work));
       ++used;
     }
     room.notify_all();

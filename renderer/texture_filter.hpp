@@ -37,6 +37,13 @@ struct FilterStats {
   std::uint64_t degenerate = 0; // no footprint (edge-on fragment): bilinear at the centre
   std::uint64_t weighted = 0;   // taps whose weight was not zero (each a multiply-add)
   FloatOps ops;                 // what the lookups computed, footprints included
+
+  FilterStats& operator+=(const FilterStats& o) {
+    lookups += o.lookups, taps += o.taps, max_taps = max_taps > o.max_taps ? max_taps : o.max_taps;
+    strided += o.strided, magnified += o.magnified, degenerate += o.degenerate, weighted += o.weighted;
+    ops += o.ops;
+    return *this;
+  }
 };
 
 // Above this many texels under a footprint's bounding box the sum takes every k-th texel in

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "emu/band_scheduler.hpp"
 #include "renderer/band_renderer.hpp"
@@ -123,6 +125,81 @@ TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
   EXPECT_EQ(port_one.hash, port_two.hash);
   EXPECT_EQ(port_one.depth, port_two.depth);
   EXPECT_EQ(port_one.intensity, port_two.intensity);
+}
+
+// With two threads the fragments that will pass their depth tests are shaded ahead, on a
+// forecast of the depth plane that starts cleared and follows the stores. A port whose plane was
+// not cleared, or that loses writes, makes tests go otherwise than forecast: the stores, the
+// hooks and every count must still be those of one thread.
+class UnfaithfulPort : public TracedPort {
+ public:
+  UnfaithfulPort(int size, bool preloaded, bool forgetful) : TracedPort(size), forgetful_(forgetful) {
+    if (!preloaded) return;  // else every third word nearer than clear, some of them nearer than the teapot
+    for (std::size_t k = 0; k < depth.size(); k += 3) depth[k] = static_cast<std::uint16_t>(k * 7919 % 65536);
+  }
+  void write_depth(int x, int line, std::uint16_t w) override {
+    if (forgetful_ && (x + 3 * line) % 7 == 0) return;  // this word is lost
+    TracedPort::write_depth(x, line, w);
+  }
+
+ private:
+  bool forgetful_;
+};
+
+struct Drawn {
+  RenderStats stats;
+  std::vector<std::uint64_t> hooks;  // each call: the patch, or the store's pixel and words
+  std::uint64_t hash;
+  std::vector<std::uint16_t> depth, intensity;
+};
+
+Drawn draw_unfaithfully(const ScreenScene& screen, const BandLayout& layout, bool preloaded, bool forgetful,
+                        unsigned threads) {
+  UnfaithfulPort port(layout.width(), preloaded, forgetful);
+  Drawn d;
+  RenderHooks hooks;
+  hooks.before_patch = [&](std::size_t patch) { d.hooks.push_back(patch); };
+  hooks.after_store = [&](const StoredFragment& f) {
+    d.hooks.push_back(std::uint64_t(f.x) << 40 | std::uint64_t(f.y) << 32 | std::uint64_t(f.depth.bits()) << 16 |
+                      f.intensity.bits());
+  };
+  render_band(screen, layout, 0, port, d.stats, hooks, threads);
+  d.hash = port.hash, d.depth = port.depth, d.intensity = port.intensity;
+  return d;
+}
+
+TEST(ParallelRender, StoresThatGoOtherwiseThanForecastAreThoseOfOneThread) {
+  constexpr int kSize = 128;
+  const Scene scene = read_scene(test::fixture("scenes/fig10-glazed.toml"));
+  const ScreenScene screen(scene, kSize, kSize);
+  const BandLayout layout(kSize, kSize, kSize);
+  const std::uint64_t faithful = draw_unfaithfully(screen, layout, false, false, 1).stats.fragments_shaded;
+  for (const auto& [preloaded, forgetful] : {std::pair{true, false}, std::pair{false, true}}) {
+    SCOPED_TRACE(preloaded ? "a plane not cleared" : "a port that loses writes");
+    const Drawn one = draw_unfaithfully(screen, layout, preloaded, forgetful, 1);
+    const Drawn two = draw_unfaithfully(screen, layout, preloaded, forgetful, 2);
+    // Nearer words held from the start fail fragments forecast to pass; lost words pass
+    // fragments forecast to fail.
+    if (preloaded) {
+      EXPECT_LT(one.stats.fragments_shaded, faithful);
+    } else {
+      EXPECT_GT(one.stats.fragments_shaded, faithful);
+    }
+    EXPECT_EQ(one.hash, two.hash);
+    EXPECT_EQ(one.depth, two.depth);
+    EXPECT_EQ(one.intensity, two.intensity);
+    EXPECT_EQ(one.hooks, two.hooks);
+    EXPECT_EQ(one.stats.fragments, two.stats.fragments);
+    EXPECT_EQ(one.stats.depth_test_failures, two.stats.depth_test_failures);
+    EXPECT_EQ(one.stats.fragments_shaded, two.stats.fragments_shaded);
+    EXPECT_EQ(one.stats.patch_evaluations, two.stats.patch_evaluations);
+    EXPECT_EQ(one.stats.shading, two.stats.shading);
+    EXPECT_EQ(one.stats.texture.ops, two.stats.texture.ops);
+    EXPECT_EQ(one.stats.texture.taps, two.stats.texture.taps);
+    EXPECT_EQ(one.stats.texture.max_taps, two.stats.texture.max_taps);
+    EXPECT_EQ(one.stats.environment.ops, two.stats.environment.ops);
+    EXPECT_EQ(one.stats.environment.lookups, two.stats.environment.lookups);
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "renderer/int_floor.hpp"
+
 namespace fb76 {
 
 Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap)
@@ -24,10 +26,10 @@ int Texture::wrapped(int i, int n, WrapMode wrap) {
 Real Texture::bilinear(Real s, Real t) const {
   // Texel centres sit at half-integers.
   const Real x = s - Real(0.5), y = t - Real(0.5);
-  const Real fx = std::floor(x), fy = std::floor(y);
   // Far outside the texture (a huge footprint) the integer conversion must not overflow.
   const Real limit = 1e9;
-  const int i = static_cast<int>(std::clamp(fx, -limit, limit)), j = static_cast<int>(std::clamp(fy, -limit, limit));
+  const int i = floor_int(std::clamp(x, -limit, limit)), j = floor_int(std::clamp(y, -limit, limit));
+  const Real fx = std::abs(x) < limit ? Real(i) : std::floor(x), fy = std::abs(y) < limit ? Real(j) : std::floor(y);
   const Real ax = x - fx, ay = y - fy;
   const float *row0 = row(j), *row1 = row(j + 1);
   const int c0 = column(i), c1 = column(i + 1);

@@ -36,6 +36,19 @@ class Texture {
   int column(int i) const { return i >= 0 && i < width_ ? i : wrapped(i, width_, wrap_s_); }
   // Bilinear reconstruction at texel-space position (s, t) = (u W, v H).
   Real bilinear(Real s, Real t) const;
+  // The same numbers where no texel it reads wraps or is clamped: for (s, t) in
+  // [1/2, W - 1/2) x [1/2, H - 1/2), which inside() tells of a whole box.
+  Real bilinear_inside(Real s, Real t) const {
+    const Real x = s - Real(0.5), y = t - Real(0.5);
+    const int i = static_cast<int>(x), j = static_cast<int>(y);  // x, y >= 0: their floors
+    const Real ax = x - i, ay = y - j;
+    const float* row0 = texels_.data() + static_cast<std::size_t>(j) * width_ + i;
+    const float* row1 = row0 + width_;
+    return (1 - ay) * ((1 - ax) * row0[0] + ax * row0[1]) + ay * ((1 - ax) * row1[0] + ax * row1[1]);
+  }
+  bool inside(Real s0, Real s1, Real t0, Real t1) const {
+    return s0 >= Real(0.5) && s1 < width_ - Real(0.5) && t0 >= Real(0.5) && t1 < height_ - Real(0.5);
+  }
   // Its arithmetic: the offsets to texel centres, the clamps, the fractions, three blends.
   static constexpr FloatOps kBilinearOps{.add = 13, .mul = 6};
 

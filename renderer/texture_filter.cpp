@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "renderer/int_floor.hpp"
+
 namespace fb76 {
 
 const char* filter_name(FilterKind kind) {
@@ -56,9 +58,14 @@ struct TexelMap {
   Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
 };
 
-// 8x8 points over the kernel's square, on the bilinear reconstruction.
+// 8x8 points over the kernel's square, on the bilinear reconstruction. When none of them is
+// within half a texel of the texture's edges (most), they are read without wrapping: the same
+// numbers, fewer tests.
 Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
   constexpr int n = 8;
+  const Real far = k.radius * (1 - Real(1) / n) + Real(1e-6);  // the farthest point's offset, and some rounding
+  const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
+  const bool inside = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et);
   Real sum = 0, weights = 0;
   for (int b = 0; b < n; ++b)
     for (int a = 0; a < n; ++a) {
@@ -66,7 +73,8 @@ Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k,
       const Real w = k.weight(dx, dy);
       stats.ops += kSamplePointOps + ops::compares(k.pyramid ? 1 : 0);
       if (w <= 0) continue;
-      sum += w * t.bilinear(m.cs + m.j00 * dx + m.j01 * dy, m.ct + m.j10 * dx + m.j11 * dy);
+      const Real s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
+      sum += w * (inside ? t.bilinear_inside(s, tt) : t.bilinear(s, tt));
       weights += w;
       stats.ops += kWeightedSampleOps;
       ++stats.weighted;
@@ -99,9 +107,9 @@ ColumnRange columns_under_kernel(Real cs, Real dt, Real i00, Real i01, Real i10,
   narrow(i00, i01 * dt);
   narrow(i10, i11 * dt);
   if (!(lo <= hi)) return {1, 0};
-  const Real first = std::clamp(std::floor(lo + cs - Real(0.5)) - 1, -kLimit, kLimit);
-  const Real last = std::clamp(std::ceil(hi + cs - Real(0.5)) + 1, -kLimit, kLimit);
-  return {static_cast<int>(first), static_cast<int>(last)};
+  // Clamped before it is rounded (the limits are integers: the same as rounding first).
+  return {floor_int(std::clamp(lo + cs - Real(0.5), -kLimit, kLimit)) - 1,
+          ceil_int(std::clamp(hi + cs - Real(0.5), -kLimit, kLimit)) + 1};
 }
 
 // The texels whose centres fall under the kernel mapped into the texture, each weighted by the

@@ -151,6 +151,27 @@ TEST(TextureFilter, WrapModes) {
   EXPECT_NEAR(clamp.bilinear(0.0, 0.5), 1.0, 1e-12);
 }
 
+// The magnified footprints' fast path reads texels without wrapping where none wraps: the same
+// numbers as the general reconstruction, and only there.
+TEST(TextureFilter, BilinearInsideIsBilinearWhereNothingWraps) {
+  constexpr int kW = 7, kH = 5;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> texel(0, 1);
+  std::vector<float> t(kW * kH);
+  for (float& v : t) v = texel(rng);
+  const Texture repeat(kW, kH, t, WrapMode::repeat);
+  std::uniform_real_distribution<Real> s(0.5, kW - 0.5), tt(0.5, kH - 0.5);
+  for (int k = 0; k < 1000; ++k) {
+    const Real a = s(rng), b = tt(rng);
+    ASSERT_TRUE(repeat.inside(a, a, b, b));
+    EXPECT_EQ(repeat.bilinear_inside(a, b), repeat.bilinear(a, b)) << a << ", " << b;
+  }
+  EXPECT_TRUE(repeat.inside(0.5, kW - 0.5000001, 0.5, kH - 0.5000001));
+  EXPECT_FALSE(repeat.inside(0.4999999, 1, 1, 1));      // would read column -1, wrapped
+  EXPECT_FALSE(repeat.inside(1, kW - 0.5, 1, 1));       // would read column W
+  EXPECT_FALSE(repeat.inside(1, 1, 1, kH - 0.4999999));  // would read row H
+}
+
 TEST(TextureFilter, NamesAndTheirList) {
   for (const char* name : {"pyramid", "point", "catmull", "oiio-trilinear", "oiio-aniso"})
     EXPECT_EQ(filter_name(*filter_named(name)), std::string(name));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -19,23 +20,19 @@ namespace {
 // intensities; fb76 keeps the depths too, for export and measurement).
 void spool_band(const BandLayout& layout, int band, Machine& machine, Film& film, RenderStats& stats) {
   FrameBufferDriver& driver = machine.driver();
-  const AddressRange& intensity_plane = driver.planes().range(Region::intensity_plane);
-  const AddressRange& depth_plane = driver.planes().range(Region::depth_plane);
-  const auto intensity = driver.read_run(intensity_plane.first, intensity_plane.words());
-  const auto depth = driver.read_run(depth_plane.first, depth_plane.words());
   const std::size_t first = film.index(0, layout.band_first_line(band));
-  std::copy(intensity.begin(), intensity.end(), film.intensity.begin() + static_cast<std::ptrdiff_t>(first));
-  std::copy(depth.begin(), depth.end(), film.depth.begin() + static_cast<std::ptrdiff_t>(first));
-  stats.machine_words.word_reads += intensity.size() + depth.size();
+  for (const Region region : {Region::intensity_plane, Region::depth_plane}) {
+    const AddressRange& plane = driver.planes().range(region);
+    std::vector<std::uint16_t>& to = region == Region::intensity_plane ? film.intensity : film.depth;
+    driver.read_run(plane.first, std::span(to).subspan(first, plane.words()));
+    stats.machine_words.word_reads += plane.words();
+  }
 }
 
 // The finished picture into the memory for the monitor, two display bytes a word.
 void load_display(const Film& film, Machine& machine, RenderStats& stats) {
   const AddressRange& display = machine.map(MemoryContents::display).range(Region::display_picture);
-  const std::vector<std::uint8_t> bytes = film.display_bytes();
-  std::vector<std::uint16_t> words(bytes.size() / 2);
-  for (std::size_t w = 0; w < words.size(); ++w)
-    words[w] = static_cast<std::uint16_t>(bytes[2 * w] | (bytes[2 * w + 1] << 8));
+  const std::vector<std::uint16_t> words = film.display_words();
   machine.driver().write_run(display.first, words);
   stats.machine_words.word_writes += words.size();
 }

@@ -53,18 +53,16 @@ void FrameBufferDriver::fill(ByteAddress first, std::size_t words, std::uint16_t
   known_ = false;
 }
 
-void FrameBufferDriver::write_run(ByteAddress first, const std::vector<std::uint16_t>& words) {
+void FrameBufferDriver::write_run(ByteAddress first, std::span<const std::uint16_t> words) {
   select(first, true);
   bus_.write_run(kFBDB, words);
   known_ = false;
 }
 
-std::vector<std::uint16_t> FrameBufferDriver::read_run(ByteAddress first, std::size_t words) {
+void FrameBufferDriver::read_run(ByteAddress first, std::span<std::uint16_t> words) {
   select(first, true);
-  std::vector<std::uint16_t> out(words);
-  bus_.read_run(kFBDB, out);
+  bus_.read_run(kFBDB, words);
   known_ = false;
-  return out;
 }
 
 }  // namespace fb76

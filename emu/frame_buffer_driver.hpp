@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "emu/address_map.hpp"
@@ -27,8 +28,8 @@ class FrameBufferDriver : public FrameBufferPort {
 
   // Runs of words from `first` (a byte address of the frame buffer), with auto-increment.
   void fill(ByteAddress first, std::size_t words, std::uint16_t word);
-  void write_run(ByteAddress first, const std::vector<std::uint16_t>& words);
-  std::vector<std::uint16_t> read_run(ByteAddress first, std::size_t words);
+  void write_run(ByteAddress first, std::span<const std::uint16_t> words);
+  void read_run(ByteAddress first, std::span<std::uint16_t> words);
 
   const AddressMap& planes() const { return planes_; }
 

@@ -9,4 +9,12 @@ std::vector<std::uint8_t> Film::display_bytes() const {
   return bytes;
 }
 
+std::vector<std::uint16_t> Film::display_words() const {
+  std::vector<std::uint16_t> words(intensity.size() / 2);
+  for (std::size_t w = 0; w < words.size(); ++w)
+    words[w] = static_cast<std::uint16_t>(display_byte(IntensityWord::from_bits(intensity[2 * w])) |
+                                          display_byte(IntensityWord::from_bits(intensity[2 * w + 1])) << 8);
+  return words;
+}
+
 }  // namespace fb76

@@ -20,6 +20,9 @@ struct Film {
 
   // The 8-bit display picture, row-major, one byte a pixel.
   std::vector<std::uint8_t> display_bytes() const;
+  // The same two bytes a word, as the memory holds it for the monitor: the first pixel of each
+  // pair in the low byte (the PDP-11's byte order).
+  std::vector<std::uint16_t> display_words() const;
 
   int width;
   int height;

@@ -5,7 +5,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <type_traits>
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
@@ -198,10 +197,6 @@ class BernsteinNet {
   }
   // At the last point.
   void derivatives(Vec4& qs, Vec4& qt) const { derivatives_of(n_, bs_, bt_, qs, qt); }
-  // The 1976 program evaluated every point Newton reached (PowerNet::certifies).
-  static constexpr FloatOps kDepthOps{};
-  bool certifies(Vec2, Vec2, Real) const { return false; }
-  Real depth(Vec2) const { return 0; }
 
  private:
   const ScreenPatch& n_;
@@ -221,39 +216,10 @@ class PowerNet {
   // The conversion: eight cubics of four coordinates, each seven sums and four products.
   static constexpr FloatOps kConversionOps = 8 * FloatOps{.add = 28, .mul = 16};
 
-  // The depth alone at a point: the same sums as point()'s third coordinate.
-  static constexpr FloatOps kDepthOps = 5 * FloatOps{.add = 3, .mul = 3};
-  // The bound on the image's second derivatives (below), once a piece.
-  // Eight cubics of four coordinates shifted; 16 terms, each two products and differences and
-  // nine sums with six weights; W's least value and the two quotients' bounds.
-  static constexpr FloatOps kBoundOps = 32 * FloatOps{.add = 6, .mul = 7} + 16 * FloatOps{.add = 12, .mul = 8} +
-                                        FloatOps{.add = 8, .mul = 6, .div = 8};
-
   explicit PowerNet(const ScreenPatch& n) {
     std::array<Vec4, 16> rows;  // each row's cubic in t in the power basis
     for (int i = 0; i < 4; ++i) to_power(at(n, i, 0), at(n, i, 1), at(n, i, 2), at(n, i, 3), &rows[4 * i], 1);
     for (int j = 0; j < 4; ++j) to_power(rows[j], rows[4 + j], rows[8 + j], rows[12 + j], &a_[j], 4);
-    if constexpr (kCertifies) bound_second_derivatives();
-  }
-
-  // Whether Newton's step from `from` to `to` (the step found from the image's residual and
-  // derivatives at `from`) lands within goal / 2 of the centre, so that evaluating the point
-  // there could only confirm that it meets the goal: the residual after a Newton step is the
-  // Taylor remainder, at most H/2 (|ds| + |dt|)^2 on screen while the step stays where H bounds
-  // the second derivatives. Only in double precision, whose evaluation's own rounding (about
-  // 10^-13 of a pixel) is far under the goal's half (kConverged / 2); a shorter number
-  // evaluates every point.
-  static constexpr bool kCertifies = std::is_same_v<Real, double>;
-  bool certifies(Vec2 from, Vec2 to, Real goal) const {
-    const auto near = [](Vec2 p) { return abs(p.x - Real(0.5)) <= 1 && abs(p.y - Real(0.5)) <= 1; };
-    if (!bounded_ || !near(from) || !near(to)) return false;
-    const Real step = abs(to.x - from.x) + abs(to.y - from.y);
-    return h_ * step * step < goal;  // H/2 step^2 < goal / 2
-  }
-  Real depth(Vec2 st) const {
-    Real rows[4];
-    for (int i = 0; i < 4; ++i) rows[i] = ((a_[4 * i + 3].z * st.y + a_[4 * i + 2].z) * st.y + a_[4 * i + 1].z) * st.y + a_[4 * i].z;
-    return ((rows[3] * st.x + rows[2]) * st.x + rows[1]) * st.x + rows[0];
   }
   Vec4 point(Vec2 st) {
     s_ = st.x, t_ = st.y;
@@ -276,56 +242,9 @@ class PowerNet {
     out[2 * step] = (b0 - b1 * Real(2) + b2) * Real(3);
     out[3 * step] = b3 - b0 + (b1 - b2) * Real(3);
   }
-  // H, a bound on every second derivative of the screen image x = X/W, y = Y/W (in pixels per
-  // unit of s and t squared) over [-1/2, 3/2]^2, where Newton's points on a scanned piece stay.
-  // The net is taken about the square's middle (u = s - 1/2, v = t - 1/2, |u|, |v| <= 1), and
-  // X, Y about the middle's screen point: a polynomial's coefficients, taken absolutely and
-  // weighted by the powers' derivatives, bound it and its derivatives there; then for g = X/W,
-  // g' = (X' - g W') / W and g'' = (X'' - 2 g' W' - g W'') / W bound the image's. None where W
-  // may come near 0.
-  void bound_second_derivatives() {
-    std::array<Vec4, 16> c = a_;
-    for (int j = 0; j < 4; ++j) shift_half(c[j], c[4 + j], c[8 + j], c[12 + j]);                 // along s
-    for (int i = 0; i < 4; ++i) shift_half(c[4 * i], c[4 * i + 1], c[4 * i + 2], c[4 * i + 3]);  // along t
-    const Real w0 = c[0].w;
-    if (!(w0 > 0)) return;
-    // Of W, and of X - x0 W, Y - y0 W with (x0, y0) the middle's screen point: the bounds of the
-    // value, the first and the second derivatives.
-    std::array<Real, 3> w{}, x{}, y{};
-    Real w_rest = 0;  // of W's terms other than the constant
-    const Real x0 = c[0].x / w0, y0 = c[0].y / w0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const Vec4 k = c[4 * i + j];
-        const Real first = Real(std::max(i, j)), second = Real(std::max({i * (i - 1), j * (j - 1), i * j}));
-        const Real kx = abs(k.x - x0 * k.w), ky = abs(k.y - y0 * k.w), kw = abs(k.w);
-        if (i + j > 0) w_rest += kw;
-        w[0] += kw, w[1] += first * kw, w[2] += second * kw;
-        x[0] += kx, x[1] += first * kx, x[2] += second * kx;
-        y[0] += ky, y[1] += first * ky, y[2] += second * ky;
-      }
-    const Real w_min = w0 - w_rest;
-    if (!(w_min > w0 * Real(0.5))) return;
-    const auto second = [&](const std::array<Real, 3>& g) {
-      const Real g0 = g[0] / w_min, g1 = (g[1] + g0 * w[1]) / w_min;
-      return (g[2] + 2 * g1 * w[1] + g0 * w[2]) / w_min;
-    };
-    h_ = std::max(second(x), second(y));
-    bounded_ = h_ - h_ == Real(0);  // finite: neither infinite nor NaN
-  }
-  // The cubic c0 + c1 s + c2 s^2 + c3 s^3 as a cubic in u = s - 1/2.
-  static void shift_half(Vec4& c0, Vec4& c1, Vec4& c2, Vec4& c3) {
-    const Real h = Real(0.5);
-    c0 = ((c3 * h + c2) * h + c1) * h + c0;
-    c1 = (c3 * (3 * h) + c2 * Real(2)) * h + c1;
-    c2 = c3 * (3 * h) + c2;
-  }
-
   std::array<Vec4, 16> a_;    // a_[4i + j]: the coefficient of s^i t^j
   std::array<Vec4, 4> rows_;  // at the last point: each row's cubic in t
   Real s_ = 0, t_ = 0;
-  Real h_ = 0;  // the bound on the image's second derivatives
-  bool bounded_ = false;  // whether there is one (none where W may come near 0)
 };
 
 enum class Solve { inside, outside, failed };
@@ -361,8 +280,6 @@ constexpr FloatOps kResidualOps{.add = 4, .mul = 2, .div = 1};
 constexpr FloatOps kDerivativeOps{.add = 6, .mul = 10};
 constexpr FloatOps kUpdateOps{.add = 4, .mul = 4, .div = 2};
 constexpr FloatOps kSquareTestOps = ops::compares(4);
-// The certificate of a step (PowerNet::certifies): the square tests, its length and the bound.
-constexpr FloatOps kCertifyOps = 2 * kSquareTestOps + FloatOps{.add = 4, .mul = 2} + ops::compares(1);
 // The edge margins: two lengths (L1) of the screen derivatives and two divisions.
 constexpr FloatOps kEdgeMarginOps{.add = 4, .div = 2};
 
@@ -421,13 +338,6 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
     if (!in_unit_square(next.x, next.y, 3)) return Solve::outside;  // another leaf's point
     if (!folds) counts.ops += kSquareTestOps;
     if (!folds && !in_unit_square(next.x, next.y, 0.5)) return Solve::outside;
-    if (n.certifies(at, next, kConverged)) {  // the point there is known to meet kConverged: only its depth is needed
-      at = next;
-      depth = n.depth(at);
-      residual = 0;
-      counts.ops += Net::kDepthOps + kCertifyOps;
-      break;
-    }
   }
   counts.ops += ops::compares(1);
   if (!(residual < kCovered)) {
@@ -735,7 +645,6 @@ class Subdivider {
     const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
     const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
     counts_.ops += kCentreRangeOps + kReachOps + PowerNet::kConversionOps;
-    if constexpr (PowerNet::kCertifies) counts_.ops += PowerNet::kBoundOps;
     const Vec2 reach = bilinear_reach(screen, flatness);
     PowerNet net(piece.net);
     for (int y = y_first; y <= y_last; ++y) {

@@ -112,11 +112,6 @@ TEST(DirectScan, ThePlainTeapotsPictureIsTheSame) {
   EXPECT_EQ(depth_differs, 0);
   EXPECT_EQ(intensity_differs, 0);
   EXPECT_GT(scan.stats.subdivision.scanned, 1000u);
-  // Newton's last point on a scanned piece is not evaluated when the bound on the image's second
-  // derivatives shows it meets the goal (PowerNet::certifies); only its depth is. On the teapot
-  // that leaves 3.3 evaluations a fragment, the centres tried outside the pieces included
-  // (4.45 when every point was evaluated); the same words, as above.
-  EXPECT_LT(scan.stats.subdivision.newton_iterations, 3.5 * static_cast<double>(scan.stats.fragments));
 }
 
 // In the shorter arithmetics the two ends may claim a centre on a shared edge a different number

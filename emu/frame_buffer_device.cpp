@@ -61,7 +61,7 @@ void FrameBufferDevice::advance() {
 }
 
 std::size_t FrameBufferDevice::block_room(ByteAddress address, std::size_t wanted) const {
-  if (address != kFBDB || !(cs_ & kCsInc) || memory_.monitored()) return 0;
+  if (address != kFBDB || !(cs_ & kCsInc) || !memory_.runs_whole()) return 0;
   const std::uint32_t at = word_address();
   if (at >= memory_.size_words()) return 0;
   return std::min<std::size_t>({wanted, memory_.size_words() - at, kAddressWords - at});
@@ -70,7 +70,7 @@ std::size_t FrameBufferDevice::block_room(ByteAddress address, std::size_t wante
 void FrameBufferDevice::write_run(ByteAddress address, std::span<const std::uint16_t> words) {
   const std::size_t block = block_room(address, words.size());
   if (block > 0) {
-    memory_.write_run(2 * word_address(), words.first(block));
+    memory_.write_block(2 * word_address(), words.first(block));
     count().data_writes += block;
     set_word_address(word_address() + static_cast<std::uint32_t>(block));
   }
@@ -80,7 +80,7 @@ void FrameBufferDevice::write_run(ByteAddress address, std::span<const std::uint
 void FrameBufferDevice::read_run(ByteAddress address, std::span<std::uint16_t> words) {
   const std::size_t block = block_room(address, words.size());
   if (block > 0) {
-    memory_.read_run(2 * word_address(), words.first(block));
+    memory_.read_block(2 * word_address(), words.first(block));
     count().data_reads += block;
     set_word_address(word_address() + static_cast<std::uint32_t>(block));
   }

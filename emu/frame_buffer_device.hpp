@@ -91,8 +91,9 @@ class FrameBufferDevice : public UnibusDevice {
   void set_word_address(std::uint32_t address);  // modulo the 19 bits of XA:WA
   void advance();
   // How many words from the current address a block may move: none when the run must go a
-  // cycle at a time (another register, no auto-increment, a watched memory), and never past
-  // the memory's end (where the next cycle traps) nor across the wrap of the 19-bit address.
+  // cycle at a time (another register, no auto-increment, a monitor that hears every word:
+  // Memory::runs_whole), and never past the memory's end (where the next cycle traps) nor
+  // across the wrap of the 19-bit address.
   std::size_t block_room(ByteAddress address, std::size_t wanted) const;
   DeviceTransfers& count() { return transfers_[static_cast<std::size_t>(use_)]; }
 

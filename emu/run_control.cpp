@@ -274,6 +274,15 @@ void RunControl::before_write(ByteAddress address, std::uint16_t old_word, std::
   writes_.store(n + 1, std::memory_order_release);
 }
 
+// What before_write does for each word of a run when nothing needs attention, done once.
+void RunControl::before_write_run(ByteAddress first, std::size_t words) {
+  publish_time();
+  const std::uint64_t n = writes_.load(relaxed);
+  for (std::size_t k = words - std::min(words, kRecentWrites); k < words; ++k)
+    recent_[(n + k) % kRecentWrites].store(first + 2 * static_cast<ByteAddress>(k), relaxed);
+  writes_.store(n + words, std::memory_order_release);
+}
+
 bool RunControl::watch_hit(ByteAddress address, std::uint16_t old_word, std::uint16_t new_word, Stop& where) const {
   for (const Watch& w : watches_) {
     if (address < w.first || address > w.last) continue;

@@ -116,6 +116,11 @@ class RunControl : public BusMonitor {
 
   // The render thread's side.
   void before_write(ByteAddress address, std::uint16_t old_word, std::uint16_t new_word) override;
+  // The band program's runs (the clears, the spooling, the display load) go whole while nothing
+  // needs their words one by one: no pause, step, pace, watch or break is set. A pause asked
+  // for during such a run halts at the first write after it (a run of the clear is 1,024 words).
+  bool takes_runs() const override { return !attention_.load(std::memory_order_acquire); }
+  void before_write_run(ByteAddress first, std::size_t words) override;
   void before_band(int band);
   void before_patch(std::size_t patch);
   void finish(RunState how, const std::string& error = "");

@@ -79,11 +79,18 @@ class Memory {
   void set_monitor(BusMonitor* monitor) { monitor_ = monitor; }
   bool monitored() const { return monitor_ != nullptr; }
 
-  // Word cycles at consecutive addresses from `first`, each counted and watched as write_word
-  // (read_word) would, but checked once: the run must lie inside the memory. For a device's
-  // auto-incremented runs (emu/frame_buffer_device.hpp).
+  // Word cycles at consecutive addresses from `first`, each counted as write_word (read_word)
+  // would, but checked once: the run must lie inside the memory. For a device's auto-incremented
+  // runs (emu/frame_buffer_device.hpp). Watched word by word, unless the monitor takes runs
+  // whole (runs_whole()); then it hears of a run of writes once (BusMonitor::takes_runs).
   void write_run(ByteAddress first, std::span<const std::uint16_t> words);
   void read_run(ByteAddress first, std::span<std::uint16_t> words);
+  // Whether a run would go as one block now: nothing watches the memory, or its monitor takes
+  // runs whole. A device that found so carries its run out with write_block (read_block), the
+  // same as write_run then, so that the decision cannot change under it.
+  bool runs_whole() const { return !monitor_ || monitor_->takes_runs(); }
+  void write_block(ByteAddress first, std::span<const std::uint16_t> words);
+  void read_block(ByteAddress first, std::span<std::uint16_t> words);
 
  private:
   WordIndex checked_index(ByteAddress address) const;
@@ -107,24 +114,31 @@ inline WordIndex Memory::checked_index(ByteAddress address) const {
 }
 
 inline void Memory::write_run(ByteAddress first, std::span<const std::uint16_t> words) {
+  if (runs_whole()) return write_block(first, words);
   if (words.empty()) return;
   checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));  // the last word
-  if (monitor_) {
-    for (std::size_t k = 0; k < words.size(); ++k) write_word(first + 2 * static_cast<ByteAddress>(k), words[k]);
-    return;
-  }
+  for (std::size_t k = 0; k < words.size(); ++k) write_word(first + 2 * static_cast<ByteAddress>(k), words[k]);
+}
+
+inline void Memory::read_run(ByteAddress first, std::span<std::uint16_t> words) {
+  if (runs_whole()) return read_block(first, words);
+  if (words.empty()) return;
+  checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));
+  for (std::size_t k = 0; k < words.size(); ++k) words[k] = read_word(first + 2 * static_cast<ByteAddress>(k));
+}
+
+inline void Memory::write_block(ByteAddress first, std::span<const std::uint16_t> words) {
+  if (words.empty()) return;
+  checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));  // the last word
+  if (monitor_) monitor_->before_write_run(first, words.size());
   std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
   for (const std::uint16_t w : words) (at++)->store(w, std::memory_order_relaxed);
   writes_.store(writes_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);
 }
 
-inline void Memory::read_run(ByteAddress first, std::span<std::uint16_t> words) {
+inline void Memory::read_block(ByteAddress first, std::span<std::uint16_t> words) {
   if (words.empty()) return;
   checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));
-  if (monitor_) {
-    for (std::size_t k = 0; k < words.size(); ++k) words[k] = read_word(first + 2 * static_cast<ByteAddress>(k));
-    return;
-  }
   const std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
   for (std::uint16_t& w : words) w = (at++)->load(std::memory_order_relaxed);
   reads_.store(reads_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);

@@ -88,6 +88,29 @@ TEST(RunControl, PausesBeforeTheChosenWriteAndStepsExactly) {
   EXPECT_EQ(r.memory().counters().word_writes, 1037u);
 }
 
+// While nothing needs the words one by one, the band program's runs (clears, spooling, display
+// load) go whole (RunControl::takes_runs); a pause that is never reached keeps the run control's
+// attention, so every word goes by itself. Either way the render ends with the same memory, the
+// same count of writes and the same last writes.
+TEST(RunControl, RunsGoWholeAndEndAsWordByWord) {
+  ControlledRender whole;
+  ControlledRender by_word([](RunControl& c) { c.pause_at_write(1'000'000'000); });
+  ASSERT_TRUE(whole.wait_for(RunState::finished));
+  ASSERT_TRUE(by_word.wait_for(RunState::finished));
+  EXPECT_TRUE(whole.control().takes_runs());
+  EXPECT_FALSE(by_word.control().takes_runs());
+  const RunControl::Snapshot a = whole.control().snapshot(), b = by_word.control().snapshot();
+  EXPECT_GT(a.writes, 700'000u);  // the plain teapot's 719,970
+  EXPECT_EQ(a.writes, b.writes);
+  EXPECT_EQ(a.writes, whole.memory().counters().word_writes);
+  ASSERT_EQ(a.recent_count, RunControl::kRecentWrites);
+  EXPECT_EQ(a.recent, b.recent);
+  EXPECT_EQ(whole.memory().counters().word_reads, by_word.memory().counters().word_reads);
+  int differ = 0;
+  for (WordIndex w = 0; w < whole.memory().size_words(); ++w) differ += whole.memory().peek(w) != by_word.memory().peek(w);
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(RunControl, RecordsTheLastWritesNewestFirst) {
   ControlledRender r([](RunControl& c) { c.pause_at_write(10); });
   ASSERT_TRUE(r.wait_for(RunState::paused));

@@ -67,19 +67,21 @@ Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k,
   const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
   const bool inside = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et);
   Real sum = 0, weights = 0;
+  std::uint64_t weighted = 0;
   for (int b = 0; b < n; ++b)
     for (int a = 0; a < n; ++a) {
       const Real dx = k.radius * (-1 + (2 * a + 1) / Real(n)), dy = k.radius * (-1 + (2 * b + 1) / Real(n));
       const Real w = k.weight(dx, dy);
-      stats.ops += kSamplePointOps + ops::compares(k.pyramid ? 1 : 0);
       if (w <= 0) continue;
       const Real s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
       sum += w * (inside ? t.bilinear_inside(s, tt) : t.bilinear(s, tt));
       weights += w;
-      stats.ops += kWeightedSampleOps;
-      ++stats.weighted;
+      ++weighted;
     }
-  stats.ops += kNormalizeOps;
+  // Counted once for the 64 points: each one's position and weight, each weighted one's sample.
+  stats.ops += std::uint64_t{n * n} * (kSamplePointOps + ops::compares(k.pyramid ? 1 : 0)) +
+               weighted * kWeightedSampleOps + kNormalizeOps;
+  stats.weighted += weighted;
   stats.taps += n * n;
   stats.max_taps = std::max<std::uint64_t>(stats.max_taps, n * n);
   ++stats.magnified;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "emu/commands/command_exit.hpp"
+#include "emu/commands/threads_option.hpp"
 #include "emu/console_numbers.hpp"
 #include "emu/dump_description.hpp"
 #include "emu/layout_names.hpp"
@@ -50,7 +51,7 @@ struct ViewCommandOptions {
   std::optional<std::string> orbit_pose, orbit_step;
   OrbitPose start;
   OrbitScript script;
-  unsigned threads = 1;
+  unsigned threads = host_threads();
   ViewerOptions viewer;
   // Parsed and checked against the address map before anything runs.
   std::vector<ByteAddress> watch_addresses;
@@ -427,7 +428,9 @@ void add_view_command(CLI::App& app) {
                   "With --orbit-steps: write each picture into this folder as orbit-NNNN.png")
       ->check(CLI::ExistingDirectory)
       ->needs(steps);
-  cmd->add_option("--threads", o->threads, "With --orbit: host threads that subdivide the patches (default 1)")
+  cmd->add_option("--threads", o->threads,
+                  "With --orbit: host threads that subdivide the patches and shade (the same pictures for any "
+                  "number; default: the host's cores)")
       ->check(CLI::Range(1u, 256u))
       ->needs(orbit);
   cmd->callback([o, after] {

@@ -45,6 +45,26 @@ TracedJob traced_job(const Scene& scene, unsigned threads) {
   return {trace, std::move(job)};
 }
 
+// What a render counted, the subdivision's and the shading's, one thread's against two.
+void expect_the_same_counts(const RenderStats& a, const RenderStats& b) {
+  EXPECT_EQ(a.subdivision.visits, b.subdivision.visits);
+  EXPECT_EQ(a.subdivision.ops, b.subdivision.ops);
+  EXPECT_EQ(a.subdivision.newton_iterations, b.subdivision.newton_iterations);
+  EXPECT_EQ(a.visit_pool_used, b.visit_pool_used);
+  EXPECT_EQ(a.fragments, b.fragments);
+  EXPECT_EQ(a.depth_test_failures, b.depth_test_failures);
+  EXPECT_EQ(a.fragments_shaded, b.fragments_shaded);
+  EXPECT_EQ(a.patch_evaluations, b.patch_evaluations);
+  EXPECT_EQ(a.shading, b.shading);
+  for (const auto& [x, y] : {std::pair{&a.texture, &b.texture}, std::pair{&a.environment, &b.environment}}) {
+    EXPECT_EQ(x->ops, y->ops);
+    EXPECT_EQ(x->lookups, y->lookups);
+    EXPECT_EQ(x->taps, y->taps);
+    EXPECT_EQ(x->max_taps, y->max_taps);
+    EXPECT_EQ(x->weighted, y->weighted);
+  }
+}
+
 void expect_same_machine(const std::string& scene_file) {
   SCOPED_TRACE(scene_file);
   const Scene scene = read_scene(test::fixture("scenes/" + scene_file));
@@ -54,16 +74,7 @@ void expect_same_machine(const std::string& scene_file) {
   EXPECT_EQ(one.trace.hash, two.trace.hash);
   EXPECT_EQ(one.job.film.intensity, two.job.film.intensity);
   EXPECT_EQ(one.job.film.depth, two.job.film.depth);
-  const RenderStats &a = one.job.stats, &b = two.job.stats;
-  EXPECT_EQ(a.subdivision.visits, b.subdivision.visits);
-  EXPECT_EQ(a.subdivision.ops, b.subdivision.ops);
-  EXPECT_EQ(a.subdivision.newton_iterations, b.subdivision.newton_iterations);
-  EXPECT_EQ(a.visit_pool_used, b.visit_pool_used);
-  EXPECT_EQ(a.fragments, b.fragments);
-  EXPECT_EQ(a.fragments_shaded, b.fragments_shaded);
-  EXPECT_EQ(a.shading, b.shading);
-  EXPECT_EQ(a.texture.ops, b.texture.ops);
-  EXPECT_EQ(a.environment.ops, b.environment.ops);
+  expect_the_same_counts(one.job.stats, two.job.stats);
   EXPECT_EQ(one.job.time.total().nominal, two.job.time.total().nominal);
 }
 
@@ -119,9 +130,7 @@ TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
   ASSERT_GT(one.subdivision.bounded, 0u) << "the scene must reach the bound";
   EXPECT_GT(one.fragments_shaded, 0u);
   EXPECT_EQ(one.subdivision.bounded, two.subdivision.bounded);
-  EXPECT_EQ(one.subdivision.visits, two.subdivision.visits);
-  EXPECT_EQ(one.subdivision.ops, two.subdivision.ops);
-  EXPECT_EQ(one.visit_pool_used, two.visit_pool_used);
+  expect_the_same_counts(one, two);
   EXPECT_EQ(port_one.hash, port_two.hash);
   EXPECT_EQ(port_one.depth, port_two.depth);
   EXPECT_EQ(port_one.intensity, port_two.intensity);
@@ -189,16 +198,7 @@ TEST(ParallelRender, StoresThatGoOtherwiseThanForecastAreThoseOfOneThread) {
     EXPECT_EQ(one.depth, two.depth);
     EXPECT_EQ(one.intensity, two.intensity);
     EXPECT_EQ(one.hooks, two.hooks);
-    EXPECT_EQ(one.stats.fragments, two.stats.fragments);
-    EXPECT_EQ(one.stats.depth_test_failures, two.stats.depth_test_failures);
-    EXPECT_EQ(one.stats.fragments_shaded, two.stats.fragments_shaded);
-    EXPECT_EQ(one.stats.patch_evaluations, two.stats.patch_evaluations);
-    EXPECT_EQ(one.stats.shading, two.stats.shading);
-    EXPECT_EQ(one.stats.texture.ops, two.stats.texture.ops);
-    EXPECT_EQ(one.stats.texture.taps, two.stats.texture.taps);
-    EXPECT_EQ(one.stats.texture.max_taps, two.stats.texture.max_taps);
-    EXPECT_EQ(one.stats.environment.ops, two.stats.environment.ops);
-    EXPECT_EQ(one.stats.environment.lookups, two.stats.environment.lookups);
+    expect_the_same_counts(one.stats, two.stats);
   }
 }
 

@@ -5,6 +5,7 @@ add_library(fb76_renderer
   anamorph.cpp
   arithmetic.cpp
   band_renderer.cpp
+  fragment_shader.cpp
   bezier_patch.cpp
   camera.cpp
   depth_range.cpp

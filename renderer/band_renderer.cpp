@@ -7,104 +7,21 @@
 #include <vector>
 
 #include "renderer/environment.hpp"
+#include "renderer/fragment_shader.hpp"
 #include "renderer/ordered_work.hpp"
 #include "renderer/parallel_for.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/shading_in.hpp"
 #include "renderer/subdivision_in.hpp"
-#include "renderer/texture_footprint.hpp"
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
 
 namespace {
 
-// Surfaces are two-sided: the normal turned towards the viewer.
-Vec3 towards(const Vec3& n, const Vec3& v) { return glm::dot(n, v) < 0 ? -n : n; }
-constexpr FloatOps kTowardsOps = ops::kDot3 + ops::compares(1);
-
 // The depth word of an eye depth (two differences, the division and the scale, then the word's
-// rounding: three tests, the scale to 65535 and the half); an intensity's word likewise.
+// rounding: three tests, the scale to 65535 and the half).
 constexpr FloatOps kDepthWordOps{.add = 6, .mul = 2, .div = 1};
-constexpr FloatOps kIntensityWordOps{.add = 4, .mul = 1};
-
-// The unit vector to the eye of a surface point: a difference and a normalization (orthographic:
-// a constant).
-FloatOps to_viewer_ops(const ScreenProjection& projection) {
-  return projection.projection() == Projection::perspective ? FloatOps{.add = 3} + ops::kNormalize3 : FloatOps{};
-}
-
-// What the lighting model makes of one fragment: the intensity word, and the normal it used.
-struct Shaded {
-  IntensityWord intensity;
-  Vec3 normal;
-};
-
-// The shading of a fragment that is to be stored: the surface point and normal from the world
-// patch, the texture filtered over the fragment's footprint, the environment seen in the mirror,
-// the lighting model. It reads only the scene and counts what it computed into the stats it is
-// given (the fields add_shading() moves), so fragments can be shaded on several threads at once.
-class FragmentShader {
- public:
-  explicit FragmentShader(const ScreenScene& scene) : scene_(scene) {}
-
-  Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
-    const SurfaceSample sample = surface_sample(patch, f, tally);
-    const IntensityWord intensity =
-        IntensityWord::from_real(intensity_in(scene_.scene.arith, scene_.scene.light, *patch.object, sample));
-    ++tally.fragments_shaded;
-    tally.shading += intensity_ops(*patch.object) + kIntensityWordOps;
-    return {intensity, sample.n};
-  }
-
- private:
-  // What the lighting model needs at the fragment: normal, view vector, pattern, environment.
-  SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
-    const BezierPatch::Frame at = patch.world->frame(f.u, f.v, tally.shading);
-    ++tally.patch_evaluations;
-    SurfaceSample s;
-    s.v = scene_.projection.to_viewer(at.position);
-    s.n = towards(normal_in(scene_.scene.arith, *patch.world, f.u, f.v, at.normal), s.v);
-    tally.shading += to_viewer_ops(scene_.projection) + kTowardsOps;
-    if (const SurfaceTexture* texture = patch.object->texture.get())
-      s.pattern = texture->sample(
-          footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv, tally.texture.ops), tally.texture);
-    if (patch.object->reflectivity > 0 && scene_.scene.environment)
-      s.reflected = reflected(*scene_.scene.environment, patch, f, at.position, s.n, s.v, tally);
-    return s;
-  }
-
-  // The environment seen in the mirror direction at the centre and at the fragment's corners.
-  Real reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f, const Vec3& p,
-                 const Vec3& n, const Vec3& v, RenderStats& stats) const {
-    const Vec3 axis = -scene_.projection.forward();
-    FloatOps& tally = stats.environment.ops;
-    const auto seen = [&](const Vec3& at, const Vec3& normal, const Vec3& to_viewer) {
-      const Vec3 view = env.view == ReflectionView::paper ? axis : to_viewer;
-      tally += kTowardsOps + kMirrorOps;
-      return env.seen_direction(at, mirror_direction(towards(normal, view), view), tally);
-    };
-    std::array<Vec3, 4> corners;
-    for (int k = 0; k < 4; ++k) {
-      const BezierPatch::Frame corner = patch.world->frame(f.corner_uv[k].x, f.corner_uv[k].y, tally);
-      ++stats.patch_evaluations;
-      tally += to_viewer_ops(scene_.projection);
-      corners[k] = seen(corner.position, corner.normal, scene_.projection.to_viewer(corner.position));
-    }
-    return env.sample(seen(p, n, v), corners, f.corner_xy, stats.environment);
-  }
-
-  const ScreenScene& scene_;
-};
-
-// What FragmentShader::shade counts, from one stats into another.
-void add_shading(RenderStats& to, const RenderStats& from) {
-  to.fragments_shaded += from.fragments_shaded;
-  to.patch_evaluations += from.patch_evaluations;
-  to.shading += from.shading;
-  to.texture += from.texture;
-  to.environment += from.environment;
-}
 
 // The depth test and store of one fragment, in the order the 1976 code did them: read the
 // depth word, compare, and only if nearer shade and write both words. Ties keep what is there.

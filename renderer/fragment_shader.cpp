@@ -1,0 +1,70 @@
+#include "renderer/fragment_shader.hpp"
+
+#include <array>
+
+#include "renderer/environment.hpp"
+#include "renderer/shading_in.hpp"
+#include "renderer/texture_footprint.hpp"
+
+namespace fb76 {
+
+FloatOps to_viewer_ops(const ScreenProjection& projection) {
+  return projection.projection() == Projection::perspective ? FloatOps{.add = 3} + ops::kNormalize3 : FloatOps{};
+}
+
+Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
+  const SurfaceSample sample = surface_sample(patch, f, tally);
+  const IntensityWord intensity =
+      IntensityWord::from_real(intensity_in(scene_.scene.arith, scene_.scene.light, *patch.object, sample));
+  ++tally.fragments_shaded;
+  tally.shading += intensity_ops(*patch.object) + kIntensityWordOps;
+  return {intensity, sample.n};
+}
+
+// What the lighting model needs at the fragment: normal, view vector, pattern, environment.
+SurfaceSample FragmentShader::surface_sample(const ScreenPatchEntry& patch, const Fragment& f,
+                                             RenderStats& tally) const {
+  const BezierPatch::Frame at = patch.world->frame(f.u, f.v, tally.shading);
+  ++tally.patch_evaluations;
+  SurfaceSample s;
+  s.v = scene_.projection.to_viewer(at.position);
+  s.n = towards(normal_in(scene_.scene.arith, *patch.world, f.u, f.v, at.normal), s.v);
+  tally.shading += to_viewer_ops(scene_.projection) + kTowardsOps;
+  if (const SurfaceTexture* texture = patch.object->texture.get())
+    s.pattern = texture->sample(
+        footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv, tally.texture.ops), tally.texture);
+  if (patch.object->reflectivity > 0 && scene_.scene.environment)
+    s.reflected = reflected(*scene_.scene.environment, patch, f, at.position, s.n, s.v, tally);
+  return s;
+}
+
+// The environment seen in the mirror direction at the centre and at the fragment's corners.
+Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f,
+                               const Vec3& p, const Vec3& n, const Vec3& v, RenderStats& stats) const {
+  const Vec3 axis = -scene_.projection.forward();
+  FloatOps& tally = stats.environment.ops;
+  const auto seen = [&](const Vec3& at, const Vec3& normal, const Vec3& to_viewer) {
+    const Vec3 view = env.view == ReflectionView::paper ? axis : to_viewer;
+    tally += kTowardsOps + kMirrorOps;
+    return env.seen_direction(at, mirror_direction(towards(normal, view), view), tally);
+  };
+  std::array<Vec3, 4> corners;
+  for (int k = 0; k < 4; ++k) {
+    const BezierPatch::Frame corner = patch.world->frame(f.corner_uv[k].x, f.corner_uv[k].y, tally);
+    ++stats.patch_evaluations;
+    tally += to_viewer_ops(scene_.projection);
+    corners[k] = seen(corner.position, corner.normal, scene_.projection.to_viewer(corner.position));
+  }
+  return env.sample(seen(p, n, v), corners, f.corner_xy, stats.environment);
+}
+
+// What FragmentShader::shade counts, from one stats into another.
+void add_shading(RenderStats& to, const RenderStats& from) {
+  to.fragments_shaded += from.fragments_shaded;
+  to.patch_evaluations += from.patch_evaluations;
+  to.shading += from.shading;
+  to.texture += from.texture;
+  to.environment += from.environment;
+}
+
+}  // namespace fb76

@@ -15,7 +15,7 @@
 
 namespace fb76 {
 
-class Environment;
+struct Environment;
 
 // Surfaces are two-sided: the normal turned towards the viewer.
 inline Vec3 towards(const Vec3& n, const Vec3& v) { return glm::dot(n, v) < 0 ? -n : n; }

@@ -33,7 +33,7 @@ Real Texture::bilinear(Real s, Real t) const {
   const Real ax = x - fx, ay = y - fy;
   const float *row0 = row(j), *row1 = row(j + 1);
   const int c0 = column(i), c1 = column(i + 1);
-  return (1 - ay) * ((1 - ax) * row0[c0] + ax * row0[c1]) + ay * ((1 - ax) * row1[c0] + ax * row1[c1]);
+  return blend(row0, row1, c0, c1, ax, ay);
 }
 
 }  // namespace fb76

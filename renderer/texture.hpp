@@ -42,9 +42,8 @@ class Texture {
     const Real x = s - Real(0.5), y = t - Real(0.5);
     const int i = static_cast<int>(x), j = static_cast<int>(y);  // x, y >= 0: their floors
     const Real ax = x - i, ay = y - j;
-    const float* row0 = texels_.data() + static_cast<std::size_t>(j) * width_ + i;
-    const float* row1 = row0 + width_;
-    return (1 - ay) * ((1 - ax) * row0[0] + ax * row0[1]) + ay * ((1 - ax) * row1[0] + ax * row1[1]);
+    const float* row0 = texels_.data() + static_cast<std::size_t>(j) * width_;
+    return blend(row0, row0 + width_, i, i + 1, ax, ay);
   }
   bool inside(Real s0, Real s1, Real t0, Real t1) const {
     return s0 >= Real(0.5) && s1 < width_ - Real(0.5) && t0 >= Real(0.5) && t1 < height_ - Real(0.5);
@@ -54,6 +53,10 @@ class Texture {
 
  private:
   static int wrapped(int i, int n, WrapMode wrap);
+  // The bilinear blend of columns c0, c1 of two rows, at fractions ax across and ay down.
+  static Real blend(const float* row0, const float* row1, int c0, int c1, Real ax, Real ay) {
+    return (1 - ay) * ((1 - ax) * row0[c0] + ax * row0[c1]) + ay * ((1 - ax) * row1[c0] + ax * row1[c1]);
+  }
 
   int width_, height_;
   std::vector<float> texels_;

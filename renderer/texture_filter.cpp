@@ -109,7 +109,8 @@ ColumnRange columns_under_kernel(Real cs, Real dt, Real i00, Real i01, Real i10,
   narrow(i00, i01 * dt);
   narrow(i10, i11 * dt);
   if (!(lo <= hi)) return {1, 0};
-  // Clamped before it is rounded (the limits are integers: the same as rounding first).
+  // Clamped before it is rounded (for the integer conversion); past the limits, far beyond any
+  // lattice, that moves a bound by a column at most.
   return {floor_int(std::clamp(lo + cs - Real(0.5), -kLimit, kLimit)) - 1,
           ceil_int(std::clamp(hi + cs - Real(0.5), -kLimit, kLimit)) + 1};
 }

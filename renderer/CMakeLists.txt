@@ -11,6 +11,7 @@ add_library(fb76_renderer
   depth_range.cpp
   environment.cpp
   fixed_point.cpp
+  newton_lanes.cpp
   fp11_float.cpp
   newell_format.cpp
   oiio_texture_filter.cpp
@@ -35,6 +36,19 @@ target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm
   PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::FFTW3)
+
+# The direct scan's Newton lanes (renderer/newton_lanes.hpp): two to a vector in the library
+# itself, and on x86-64 four to a vector in a build of their own with AVX2 (and no FMA, which
+# would round differently), which the library chooses when the processor has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_library(fb76_newton_lanes_4 OBJECT newton_lanes.cpp)
+  target_compile_definitions(fb76_newton_lanes_4 PRIVATE FB76_LANE_WIDTH=4)
+  target_compile_options(fb76_newton_lanes_4 PRIVATE -mavx2 -mno-fma)
+  target_include_directories(fb76_newton_lanes_4 PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fb76_newton_lanes_4 PRIVATE fb76_warnings)
+  target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_newton_lanes_4>)
+  target_compile_definitions(fb76_renderer PRIVATE FB76_HAVE_AVX2_LANES)
+endif()
 
 # The arithmetic core once more per arithmetic mode (renderer/real.hpp, docs/accuracy.md): only
 # the subdivision and its entry point, each in the mode's own namespace, so that the modes add

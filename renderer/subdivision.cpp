@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
+#include "renderer/newton_lanes.hpp"
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
@@ -226,6 +227,14 @@ class PowerNet {
     for (int i = 0; i < 4; ++i) rows_[i] = ((a_[4 * i + 3] * t_ + a_[4 * i + 2]) * t_ + a_[4 * i + 1]) * t_ + a_[4 * i];
     return ((rows_[3] * s_ + rows_[2]) * s_ + rows_[1]) * s_ + rows_[0];
   }
+  // The eye depth alone at st: the same sums as point's third coordinate.
+  Real depth(Vec2 st) const {
+    std::array<Real, 4> rows;
+    for (int i = 0; i < 4; ++i)
+      rows[i] = ((a_[4 * i + 3].z * st.y + a_[4 * i + 2].z) * st.y + a_[4 * i + 1].z) * st.y + a_[4 * i].z;
+    return ((rows[3] * st.x + rows[2]) * st.x + rows[1]) * st.x + rows[0];
+  }
+  const std::array<Vec4, 16>& coefficients() const { return a_; }
   // At the last point.
   void derivatives(Vec4& qs, Vec4& qt) const {
     qs = (rows_[3] * (3 * s_) + rows_[2] * Real(2)) * s_ + rows_[1];
@@ -305,19 +314,47 @@ Vec2 edge_margin(const Vec2& ds, const Vec2& dt) {
   return Vec2(margin(ds), margin(dt));
 }
 
+// What one solve computed, kept apart (in registers) and added to the counts once, on return.
+struct SolveTally {
+  SubdivisionCounts& counts;
+  std::uint64_t steps = 0;  // each one an evaluation of the net
+  FloatOps ops;
+  ~SolveTally() {
+    counts.newton_iterations += steps, counts.net_evaluations += steps;
+    counts.ops += ops;
+  }
+};
+
+// Where Newton stopped (`at`, the residual there, the last step's screen derivatives): a point
+// of the leaf, its parameters clamped into the square (`st`), or not.
+Solve settle(Vec2 at, Real residual, Vec2 ds, Vec2 dt, Vec2& st, FloatOps& tally) {
+  tally += ops::compares(1);
+  if (!(residual < kCovered)) {
+    tally += kSquareTestOps;
+    return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
+  }
+  const Vec2 margin = edge_margin(ds, dt);
+  tally += kEdgeMarginOps + kSquareTestOps;
+  if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
+  tally += kSquareTestOps;  // the clamp into the square
+  st = Vec2(std::clamp(at.x, Real(0), Real(1)), std::clamp(at.y, Real(0), Real(1)));
+  return Solve::inside;
+}
+
 template <class Net>
 Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Real& eye_depth,
                    SubdivisionCounts& counts, ScreenJacobian* jacobian = nullptr) {
+  SolveTally tally{counts, 0, {}};
   Vec2 next = start, at = start, ds(1, 0), dt(0, 1);
   Real residual = std::numeric_limits<Real>::max(), depth = 0;
   bool derived = false;  // ds and dt are the screen derivatives at the last step's start
   for (int step = 0; step < kNewtonSteps; ++step) {
     at = next;
     NetPoint p{n.point(at), Vec4(0), Vec4(0)};
-    ++counts.newton_iterations, ++counts.net_evaluations;
-    counts.ops += Net::kPointOps + ops::compares(1);
+    ++tally.steps;
+    tally.ops += Net::kPointOps + ops::compares(1);
     if (!(p.q.w > 0)) return Solve::failed;
-    counts.ops += kResidualOps;
+    tally.ops += kResidualOps;
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
     const Vec2 f = screen - c;
@@ -325,35 +362,97 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
     depth = p.q.z;
     if (residual < kConverged) break;
     n.derivatives(p.qs, p.qt);
-    counts.ops += Net::kDerivativesOps;
+    tally.ops += Net::kDerivativesOps;
     // d(X/W) = (dX - (X/W) dW) / W
     ds = Vec2((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
     derived = true;
     const Real det = ds.x * dt.y - ds.y * dt.x;
-    counts.ops += kDerivativeOps;
+    tally.ops += kDerivativeOps;
     if (!(abs(det) > 0)) break;
     next = at - Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
-    counts.ops += kUpdateOps + kSquareTestOps;
-    if (!in_unit_square(next.x, next.y, 3)) return Solve::outside;  // another leaf's point
-    if (!folds) counts.ops += kSquareTestOps;
-    if (!folds && !in_unit_square(next.x, next.y, 0.5)) return Solve::outside;
+    tally.ops += kUpdateOps + kSquareTestOps;
+    if (!in_unit_square(next.x, next.y, kStepNearPiece)) return Solve::outside;  // another leaf's point
+    if (!folds) tally.ops += kSquareTestOps;
+    if (!folds && !in_unit_square(next.x, next.y, kStepInPiece)) return Solve::outside;
   }
-  counts.ops += ops::compares(1);
-  if (!(residual < kCovered)) {
-    counts.ops += kSquareTestOps;
-    return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
-  }
-  const Vec2 margin = edge_margin(ds, dt);
-  counts.ops += kEdgeMarginOps + kSquareTestOps;
-  if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
-  counts.ops += kSquareTestOps;  // the clamp into the square
-  s = std::clamp(at.x, Real(0), Real(1));
-  t = std::clamp(at.y, Real(0), Real(1));
+  Vec2 st;
+  const Solve r = settle(at, residual, ds, dt, st, tally.ops);
+  if (r != Solve::inside) return r;
+  s = st.x, t = st.y;
   eye_depth = depth;
   if (jacobian) *jacobian = ScreenJacobian{ds, dt, derived};
   return Solve::inside;
 }
+
+// A centre of a scanned piece to solve for, and where Newton ends for it.
+struct ScanStart {
+  Vec2 c, start;
+  int x, y;
+};
+struct ScanAnswer {
+  Solve solve;
+  Answer answer;
+  ScreenJacobian jacobian;
+};
+
+// solve_centre on a scanned piece (no folds) for each of `n` centres, one after the other.
+[[maybe_unused]] void solve_one_by_one(PowerNet& net, const ScanStart* in, int n, ScanAnswer* out, SubdivisionCounts& counts) {
+  for (int k = 0; k < n; ++k) {
+    ScanAnswer& o = out[k];
+    o.solve = solve_centre(net, in[k].c, in[k].start, false, o.answer.st.x, o.answer.st.y, o.answer.eye_depth,
+                           counts, &o.jacobian);
+  }
+}
+
+#ifndef FB76_ARITH
+// The same in SIMD lanes (renderer/newton_lanes.hpp), where the arithmetic is the host's double:
+// the answers and counts are solve_one_by_one's, each settled here as solve_centre settles its.
+class ScanLanes {
+ public:
+  explicit ScanLanes(const PowerNet& net) : net_(net) {
+    for (int k = 0; k < 16; ++k)
+      for (int c = 0; c < 4; ++c) in_.a[k][c] = net.coefficients()[k][c];
+    in_.converged = kConverged, in_.max_steps = kNewtonSteps;
+  }
+  void solve(const ScanStart* centres, int n, ScanAnswer* out, SubdivisionCounts& counts) {
+    in_.n = n;
+    for (int k = 0; k < n; ++k)
+      in_.cx[k] = centres[k].c.x, in_.cy[k] = centres[k].c.y, in_.s[k] = centres[k].start.x, in_.t[k] = centres[k].start.y;
+    NewtonLanesOut o;
+    newton_in_lanes(in_, o);
+    counts.newton_iterations += o.points, counts.net_evaluations += o.points;
+    counts.ops += o.points * (PowerNet::kPointOps + ops::compares(1)) + o.residuals * kResidualOps +
+                  o.derivations * (PowerNet::kDerivativesOps + kDerivativeOps) +
+                  o.updates * (kUpdateOps + kSquareTestOps) + o.near_tests * kSquareTestOps;
+    for (int k = 0; k < n; ++k) {
+      ScanAnswer& a = out[k];
+      a.solve = o.end[k] == LaneEnd::failed ? Solve::failed : o.end[k] == LaneEnd::outside ? Solve::outside : Solve::inside;
+      if (a.solve != Solve::inside) continue;
+      const Vec2 at(o.s[k], o.t[k]), ds(o.ds_x[k], o.ds_y[k]), dt(o.dt_x[k], o.dt_y[k]);
+      a.solve = settle(at, o.residual[k], ds, dt, a.answer.st, counts.ops);
+      a.answer.eye_depth = net_.depth(at);
+      a.jacobian = ScreenJacobian{ds, dt, o.derived[k]};
+    }
+  }
+
+ private:
+  const PowerNet& net_;
+  NewtonLanesIn in_;
+};
+#else
+// Elsewhere one centre at a time.
+class ScanLanes {
+ public:
+  explicit ScanLanes(PowerNet& net) : net_(net) {}
+  void solve(const ScanStart* centres, int n, ScanAnswer* out, SubdivisionCounts& counts) {
+    solve_one_by_one(net_, centres, n, out, counts);
+  }
+
+ private:
+  PowerNet& net_;
+};
+#endif
 
 // Of a visit: the least W (16 compares, and the test against the near plane); the window test
 // (four differences and limits, two compares) or, for leaves by area, the box test (four
@@ -534,7 +633,7 @@ class Subdivider {
         std::optional<Answer> nearest;
         bool failed = false, found = false;
         for (std::size_t k = 0; k < starts; ++k) {
-          Answer a;
+          Answer a{};
           const Solve r = solve_centre(net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, a.st.x, a.st.y,
                                        a.eye_depth, counts_);
           failed = failed || r == Solve::failed;
@@ -647,6 +746,16 @@ class Subdivider {
     counts_.ops += kCentreRangeOps + kReachOps + PowerNet::kConversionOps;
     const Vec2 reach = bilinear_reach(screen, flatness);
     PowerNet net(piece.net);
+    ScanLanes lanes(net);
+    // Solved kNewtonBatch centres at a time, then emitted in scan order.
+    std::array<ScanStart, kNewtonBatch> batch;
+    std::array<ScanAnswer, kNewtonBatch> answers;
+    int n = 0;
+    const auto solve_batch = [&] {
+      lanes.solve(batch.data(), n, answers.data(), counts_);
+      for (int k = 0; k < n; ++k) emit_if_covered(piece, net, batch[k], answers[k]);
+      n = 0;
+    };
     for (int y = y_first; y <= y_last; ++y) {
       Vec2 start(0.5, 0.5);
       for (int x = x_first; x <= x_last; ++x) {
@@ -655,19 +764,22 @@ class Subdivider {
         start = bilinear_preimage(screen, c, start, steps);
         counts_.ops += steps * kBilinearStepOps + kSquareTestOps;
         if (!in_square(start, reach)) continue;  // no point of the piece comes near c
-        Answer a{};
-        ScreenJacobian jacobian;
-        const Solve r = solve_centre(net, c, start, false, a.st.x, a.st.y, a.eye_depth, counts_, &jacobian);
-        if (r == Solve::failed) ++counts_.newton_failures;
-        if (r != Solve::inside) continue;
-        counts_.ops += kClipTestOps;
-        if (a.eye_depth < clip_.near || a.eye_depth > clip_.far) {
-          ++counts_.clipped;
-          continue;
-        }
-        emit_scanned(piece, net, x, y, a, jacobian);
+        batch[n++] = ScanStart{c, start, x, y};
+        if (n == kNewtonBatch) solve_batch();
       }
     }
+    if (n > 0) solve_batch();
+  }
+
+  void emit_if_covered(const Piece& piece, PowerNet& net, const ScanStart& centre, const ScanAnswer& a) {
+    if (a.solve == Solve::failed) ++counts_.newton_failures;
+    if (a.solve != Solve::inside) return;
+    counts_.ops += kClipTestOps;
+    if (a.answer.eye_depth < clip_.near || a.answer.eye_depth > clip_.far) {
+      ++counts_.clipped;
+      return;
+    }
+    emit_scanned(piece, net, centre.x, centre.y, a.answer, a.jacobian);
   }
 
   // A scanned fragment's corners are those of its own pixel, at the parameters the surface's

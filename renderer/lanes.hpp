@@ -1,0 +1,57 @@
+// FB76_LANE_WIDTH doubles worked on as one (2 unless the file's build says otherwise): GCC's and
+// Clang's vector extension, which becomes SSE2 operations on the baseline x86-64 and AVX2 ones
+// where the build enables it. Each lane is computed exactly as a double alone would be (the same
+// IEEE operations, one by one). Used by renderer/newton_lanes.cpp alone, whose two builds
+// include it at two widths.
+#pragma once
+
+#include <cstdint>
+
+#ifndef FB76_LANE_WIDTH
+#define FB76_LANE_WIDTH 2
+#endif
+
+// A namespace of each width, so that the two builds' functions are never taken for one another.
+#define FB76_LANES_NAME_(width) lanes_##width
+#define FB76_LANES_NAME(width) FB76_LANES_NAME_(width)
+namespace fb76::FB76_LANES_NAME(FB76_LANE_WIDTH) {
+
+inline constexpr int kLanes = FB76_LANE_WIDTH;
+using Lanes = double __attribute__((vector_size(8 * FB76_LANE_WIDTH)));
+// A comparison's answer, lane by lane: all bits set where it holds, none where it does not.
+using Mask = std::int64_t __attribute__((vector_size(8 * FB76_LANE_WIDTH)));
+
+inline Lanes splat(double x) { return Lanes{} + x; }
+
+inline Lanes abs(Lanes x) {
+  constexpr std::int64_t kMagnitude = ~(std::int64_t{1} << 63);  // every bit but the sign
+  return reinterpret_cast<Lanes>(reinterpret_cast<Mask>(x) & kMagnitude);
+}
+
+// Where m holds, a; elsewhere b.
+inline Lanes select(Mask m, Lanes a, Lanes b) {
+  return reinterpret_cast<Lanes>((reinterpret_cast<Mask>(a) & m) | (reinterpret_cast<Mask>(b) & ~m));
+}
+
+// std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b.
+inline Lanes max(Lanes a, Lanes b) { return select(a < b, b, a); }
+
+inline bool any(Mask m) {
+  std::int64_t bits = 0;
+  for (int k = 0; k < kLanes; ++k) bits |= m[k];
+  return bits != 0;
+}
+
+// A count of the lanes where masks held, kept lane by lane (a mask lane is -1 where it holds).
+inline void count(Mask& tally, Mask m) { tally -= m; }
+inline std::uint64_t total(Mask tally) {
+  std::int64_t sum = 0;
+  for (int k = 0; k < kLanes; ++k) sum += tally[k];
+  return static_cast<std::uint64_t>(sum);
+}
+
+}  // namespace fb76::FB76_LANES_NAME(FB76_LANE_WIDTH)
+
+namespace fb76 {
+namespace lanes = FB76_LANES_NAME(FB76_LANE_WIDTH);
+}  // namespace fb76

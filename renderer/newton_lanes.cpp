@@ -1,0 +1,150 @@
+// The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4 with
+// AVX2; renderer/CMakeLists.txt). Each lane repeats solve_centre (renderer/subdivision.cpp) for
+// a piece that cannot fold, on PowerNet's sums, operation for operation: a test compares the
+// widths with each other and the pictures with those of one centre at a time.
+#include "renderer/newton_lanes.hpp"
+
+#include "renderer/lanes.hpp"
+
+namespace fb76 {
+namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
+namespace {
+
+// X, Y and W of the net at a point a lane (the depth is needed only where Newton stops).
+struct LanePoint {
+  Lanes x, y, w;
+};
+
+constexpr int kX = 0, kY = 1, kW = 3;
+
+// PowerNet's sums (Horner's rule, t then s) at a point a lane.
+class Net {
+ public:
+  explicit Net(const double (&a)[16][4]) : a_(a) {}
+  LanePoint point(Lanes s, Lanes t) {
+    s_ = s, t_ = t;
+    for (int i = 0; i < 4; ++i) rows_[i] = {cubic(i, kX, t), cubic(i, kY, t), cubic(i, kW, t)};
+    return {along_s(&LanePoint::x), along_s(&LanePoint::y), along_s(&LanePoint::w)};
+  }
+  // At the last point: the derivatives along s, then along t.
+  void derivatives(LanePoint& qs, LanePoint& qt) const {
+    qs = {slope_s(&LanePoint::x), slope_s(&LanePoint::y), slope_s(&LanePoint::w)};
+    LanePoint d[4];
+    for (int i = 0; i < 4; ++i) d[i] = {slope_t(i, kX), slope_t(i, kY), slope_t(i, kW)};
+    const auto sum = [&](Lanes LanePoint::*c) { return ((d[3].*c * s_ + d[2].*c) * s_ + d[1].*c) * s_ + d[0].*c; };
+    qt = {sum(&LanePoint::x), sum(&LanePoint::y), sum(&LanePoint::w)};
+  }
+
+ private:
+  Lanes cubic(int i, int c, Lanes t) const {
+    return ((a_[4 * i + 3][c] * t + a_[4 * i + 2][c]) * t + a_[4 * i + 1][c]) * t + a_[4 * i][c];
+  }
+  Lanes along_s(Lanes LanePoint::*c) const {
+    return ((rows_[3].*c * s_ + rows_[2].*c) * s_ + rows_[1].*c) * s_ + rows_[0].*c;
+  }
+  Lanes slope_s(Lanes LanePoint::*c) const { return (rows_[3].*c * (3.0 * s_) + rows_[2].*c * 2.0) * s_ + rows_[1].*c; }
+  Lanes slope_t(int i, int c) const {
+    return (a_[4 * i + 3][c] * (3.0 * t_) + a_[4 * i + 2][c] * 2.0) * t_ + a_[4 * i + 1][c];
+  }
+  const double (&a_)[16][4];
+  LanePoint rows_[4];
+  Lanes s_, t_;
+};
+
+Mask in_square(Lanes s, Lanes t, double margin) {
+  return (s >= -margin) & (s <= 1 + margin) & (t >= -margin) & (t <= 1 + margin);
+}
+
+// Centres first .. first + n - 1 (n at most kLanes), a lane each; a lane that has stopped keeps
+// its numbers while the others go on.
+void solve_group(const NewtonLanesIn& in, int first, int n, NewtonLanesOut& out) {
+  Net net(in.a);
+  Lanes cx{}, cy{}, next_s{}, next_t{};
+  Mask active{};
+  for (int k = 0; k < kLanes; ++k) {
+    const int c = first + (k < n ? k : 0);
+    cx[k] = in.cx[c], cy[k] = in.cy[c], next_s[k] = in.s[c], next_t[k] = in.t[c];
+    active[k] = k < n ? -1 : 0;
+  }
+  Lanes at_s = next_s, at_t = next_t, residual = splat(__DBL_MAX__);
+  Lanes ds_x = splat(1), ds_y = splat(0), dt_x = splat(0), dt_y = splat(1);
+  Mask derived{}, failed{}, outside{};
+  Mask points{}, residuals{}, derivations{}, updates{}, near_tests{};
+  for (int step = 0; step < in.max_steps && any(active); ++step) {
+    at_s = select(active, next_s, at_s), at_t = select(active, next_t, at_t);
+    const LanePoint p = net.point(at_s, at_t);
+    count(points, active);
+    const Mask ahead = p.w > 0;
+    failed |= active & ~ahead;
+    active &= ahead;
+    count(residuals, active);
+    const Lanes iw = 1.0 / p.w;
+    const Lanes sx = p.x * iw, sy = p.y * iw;
+    const Lanes fx = sx - cx, fy = sy - cy;
+    residual = select(active, max(abs(fx), abs(fy)), residual);
+    active &= ~(residual < in.converged);
+    if (!any(active)) break;
+    LanePoint qs, qt;
+    net.derivatives(qs, qt);
+    count(derivations, active);
+    // d(X/W) = (dX - (X/W) dW) / W
+    ds_x = select(active, (qs.x - sx * qs.w) * iw, ds_x), ds_y = select(active, (qs.y - sy * qs.w) * iw, ds_y);
+    dt_x = select(active, (qt.x - sx * qt.w) * iw, dt_x), dt_y = select(active, (qt.y - sy * qt.w) * iw, dt_y);
+    derived |= active;
+    const Lanes det = ds_x * dt_y - ds_y * dt_x;
+    active &= abs(det) > 0;
+    count(updates, active);
+    next_s = select(active, at_s - (fx * dt_y - fy * dt_x) / det, next_s);
+    next_t = select(active, at_t - (ds_x * fy - ds_y * fx) / det, next_t);
+    const Mask near = in_square(next_s, next_t, kStepNearPiece);
+    outside |= active & ~near;
+    active &= near;
+    count(near_tests, active);
+    const Mask inside = in_square(next_s, next_t, kStepInPiece);
+    outside |= active & ~inside;
+    active &= inside;
+  }
+  out.points += total(points), out.residuals += total(residuals), out.derivations += total(derivations);
+  out.updates += total(updates), out.near_tests += total(near_tests);
+  for (int k = 0; k < n; ++k) {
+    const int c = first + k;
+    out.end[c] = failed[k] ? LaneEnd::failed : outside[k] ? LaneEnd::outside : LaneEnd::stopped;
+    out.s[c] = at_s[k], out.t[c] = at_t[k], out.residual[c] = residual[k];
+    out.ds_x[c] = ds_x[k], out.ds_y[c] = ds_y[k], out.dt_x[c] = dt_x[k], out.dt_y[c] = dt_y[k];
+    out.derived[c] = derived[k] != 0;
+  }
+}
+
+}  // namespace
+}  // namespace FB76_LANES_NAME(FB76_LANE_WIDTH)
+
+#define FB76_LANES_ENTRY_(width) newton_in_lanes_##width
+#define FB76_LANES_ENTRY(width) FB76_LANES_ENTRY_(width)
+
+void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLanesIn& in, NewtonLanesOut& out) {
+  out.points = out.residuals = out.derivations = out.updates = out.near_tests = 0;
+  for (int first = 0; first < in.n; first += lanes::kLanes)
+    lanes::solve_group(in, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+}
+
+#if FB76_LANE_WIDTH == 2
+// The baseline build also chooses between the two.
+bool newton_lanes_avx2_available() {
+#ifdef FB76_HAVE_AVX2_LANES
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+#ifndef FB76_HAVE_AVX2_LANES
+void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
+#endif
+
+void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
+  static const auto solve = newton_lanes_avx2_available() ? newton_in_lanes_4 : newton_in_lanes_2;
+  solve(in, out);
+}
+#endif
+
+}  // namespace fb76

@@ -1,0 +1,57 @@
+// Newton's method at the pixel centres of a piece that the direct scan solves
+// (renderer/subdivision.cpp, scan_centres), several centres at once in SIMD lanes: each lane takes
+// exactly the steps, tests and counts of solve_centre for its centre alone (the same IEEE
+// operations one by one), so every answer and every count is the same; only the chains of
+// dependent operations of several centres overlap instead of running one after the other.
+//
+// The lanes are compiled twice from renderer/newton_lanes.cpp: two to a vector for any x86-64
+// (SSE2), and on x86-64 four to a vector with AVX2, chosen when first used if the processor has
+// it. Neither build enables fused multiply-adds, which would round differently. What crosses this
+// interface is plain data (C arrays, no library types), and the kernel calls no function of a
+// header but its own lanes', which live in a namespace of each width: nothing compiled for AVX2
+// can be picked by the linker for the baseline code.
+#pragma once
+
+#include <cstdint>
+
+namespace fb76 {
+
+inline constexpr int kNewtonBatch = 4;  // centres handed over at once
+// Where a Newton step may land and go on: within kStepNearPiece of the piece's parameter square
+// (beyond it the centre is another piece's), and, where the piece cannot fold, within kStepInPiece.
+inline constexpr double kStepNearPiece = 3;
+inline constexpr double kStepInPiece = 0.5;
+
+struct NewtonLanesIn {
+  // The piece's net in the power basis of its square: a[4i + j] = (X, Y, E, W) of s^i t^j.
+  double a[16][4];
+  double converged;  // Newton's goal on screen, in pixels
+  int max_steps;
+  int n;  // centres, at most kNewtonBatch
+  double cx[kNewtonBatch], cy[kNewtonBatch], s[kNewtonBatch], t[kNewtonBatch];  // the centres; the starts
+};
+
+enum class LaneEnd : std::uint8_t { failed, outside, stopped };
+
+struct NewtonLanesOut {
+  // Per centre: how its Newton ended; where it last evaluated the net (s, t), the residual
+  // there and the last step's screen derivatives (ds, dt; `derived` when one was taken).
+  LaneEnd end[kNewtonBatch];
+  double s[kNewtonBatch], t[kNewtonBatch], residual[kNewtonBatch];
+  double ds_x[kNewtonBatch], ds_y[kNewtonBatch], dt_x[kNewtonBatch], dt_y[kNewtonBatch];
+  bool derived[kNewtonBatch];
+  // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
+  // derived, updates made, second square tests.
+  std::uint64_t points, residuals, derivations, updates, near_tests;
+};
+
+// The build the processor can run (the widest), chosen once.
+void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out);
+
+// Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
+// newton_lanes_avx2_available()).
+void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
+bool newton_lanes_avx2_available();
+void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
+
+}  // namespace fb76

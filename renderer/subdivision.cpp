@@ -5,9 +5,11 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "renderer/bezier_patch.hpp"
+#include "renderer/int_floor.hpp"
 #include "renderer/newton_lanes.hpp"
 #include "renderer/work_bound.hpp"
 
@@ -88,6 +90,27 @@ void split(Piece& first, Piece& second, Axis axis) {
 struct ScreenBounds {
   Real x_min, x_max, y_min, y_max;
 };
+
+// The pixel centres of a window inside a screen box: columns x_first..x_last, rows
+// y_first..y_last; none when a first is past its last.
+struct CentreRange {
+  int x_first, x_last, y_first, y_last;
+  bool empty() const { return x_first > x_last || y_first > y_last; }
+};
+
+// ceil(x - 1/2) and floor(x - 1/2), x within a few pixels of the window: the first pixel centre
+// at or after x, and the last at or before it. In double by a conversion and a compare
+// (renderer/int_floor.hpp): without SSE4.1 the library's are calls, made four times a visit.
+template <class R>
+int first_centre(R x) {
+  if constexpr (std::is_same_v<R, double>) return ceil_int(x - 0.5);
+  else return static_cast<int>(ceil(x - R(0.5)));
+}
+template <class R>
+int last_centre(R x) {
+  if constexpr (std::is_same_v<R, double>) return floor_int(x - 0.5);
+  else return static_cast<int>(floor(x - R(0.5)));
+}
 
 // Two divisions and four compares a control point.
 constexpr FloatOps kProjectOps = 16 * FloatOps{.add = 4, .div = 2};
@@ -541,7 +564,8 @@ class Subdivider {
     counts_.ops += kProjectOps;
     // Catmull's leaves count by area, so a leaf between pixel centres still matters to them.
     counts_.ops += leaves_ ? kMissesWindowOps : kHoldsCentreOps;
-    if (leaves_ ? misses_window(b) : holds_no_centre(b)) {
+    const CentreRange centres = leaves_ ? CentreRange{} : centres_in(b);
+    if (leaves_ ? misses_window(b) : centres.empty()) {
       ++counts_.culled;
       return false;
     }
@@ -556,7 +580,7 @@ class Subdivider {
       if (leaves_) {
         emit_leaf(piece, screen);
       } else {
-        cover_centres(piece, b, screen);
+        cover_centres(piece, centres, screen);
       }
       return false;
     }
@@ -565,7 +589,7 @@ class Subdivider {
       Real flatness;
       if (scannable(piece.net, screen, flatness)) {
         ++counts_.scanned;
-        scan_centres(piece, b, screen, flatness);
+        scan_centres(piece, centres, screen, flatness);
         return false;
       }
     }
@@ -574,13 +598,21 @@ class Subdivider {
                                      ? Axis::u : Axis::v);
   }
 
-  // No pixel centre of the window lies in the screen box: the piece cannot cover one.
-  bool holds_no_centre(const ScreenBounds& b) const {
-    const Real x_first = std::max<Real>(window_.x_begin, ceil(b.x_min - Real(0.5)));
-    const Real x_last = std::min<Real>(window_.x_end - 1, floor(b.x_max - Real(0.5)));
-    const Real y_first = std::max<Real>(window_.y_begin, ceil(b.y_min - Real(0.5)));
-    const Real y_last = std::min<Real>(window_.y_end - 1, floor(b.y_max - Real(0.5)));
-    return x_first > x_last || y_first > y_last;
+  // The pixel centres of the window inside the screen box (none: the piece cannot cover one).
+  // The box's edges are first clamped to a pixel beyond the window, which changes no answer, so
+  // that they fit an int; an edge that is not a number leaves the window's range whole.
+  CentreRange centres_in(const ScreenBounds& b) const {
+    const auto lower = [](Real v, int begin, int end) {
+      return !(v >= Real(begin - 1)) ? Real(begin - 1) : v > Real(end + 1) ? Real(end + 1) : v;
+    };
+    const auto upper = [](Real v, int begin, int end) {
+      return !(v <= Real(end + 1)) ? Real(end + 1) : v < Real(begin - 1) ? Real(begin - 1) : v;
+    };
+    const PixelWindow& w = window_;
+    return {std::max(w.x_begin, first_centre(lower(b.x_min, w.x_begin, w.x_end))),
+            std::min(w.x_end - 1, last_centre(upper(b.x_max, w.x_begin, w.x_end))),
+            std::max(w.y_begin, first_centre(lower(b.y_min, w.y_begin, w.y_end))),
+            std::min(w.y_end - 1, last_centre(upper(b.y_max, w.y_begin, w.y_end)))};
   }
 
   bool misses_window(const ScreenBounds& b) const {
@@ -611,13 +643,10 @@ class Subdivider {
     return true;
   }
 
-  void cover_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen) {
-    const int x_first = std::max(window_.x_begin, static_cast<int>(ceil(b.x_min - 0.5)));
-    const int x_last = std::min(window_.x_end - 1, static_cast<int>(floor(b.x_max - 0.5)));
-    const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
-    const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
+  // Of a leaf that holds a centre: the 1976 program found its centres again (kCentreRangeOps).
+  void cover_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen) {
+    const auto [x_first, x_last, y_first, y_last] = centres;
     counts_.ops += kCentreRangeOps;
-    if (x_first > x_last || y_first > y_last) return;
     // Where the image of the leaf may fold over itself (a silhouette runs through it), one
     // centre can have two preimages in the leaf, and Newton from the middle may find only the
     // one outside: start from the four quarters as well, and of the answers inside the depth
@@ -738,11 +767,8 @@ class Subdivider {
     return st.x >= -reach.x && st.x <= 1 + reach.x && st.y >= -reach.y && st.y <= 1 + reach.y;
   }
 
-  void scan_centres(const Piece& piece, const ScreenBounds& b, const std::array<Vec2, 16>& screen, Real flatness) {
-    const int x_first = std::max(window_.x_begin, static_cast<int>(ceil(b.x_min - 0.5)));
-    const int x_last = std::min(window_.x_end - 1, static_cast<int>(floor(b.x_max - 0.5)));
-    const int y_first = std::max(window_.y_begin, static_cast<int>(ceil(b.y_min - 0.5)));
-    const int y_last = std::min(window_.y_end - 1, static_cast<int>(floor(b.y_max - 0.5)));
+  void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen, Real flatness) {
+    const auto [x_first, x_last, y_first, y_last] = centres;
     counts_.ops += kCentreRangeOps + kReachOps + PowerNet::kConversionOps;
     const Vec2 reach = bilinear_reach(screen, flatness);
     PowerNet net(piece.net);

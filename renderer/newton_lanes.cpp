@@ -51,20 +51,62 @@ class Net {
   Lanes s_, t_;
 };
 
+// BernsteinNet's sums at a point a lane, each lane on its own net: the cubic bases as CubicBasis
+// computes them, then the 16 points' weights and sums in the same order.
+class BernsteinLanes {
+ public:
+  BernsteinLanes(const NewtonLeavesIn& in, int first) {
+    for (int k = 0; k < 16; ++k)
+      for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < kLanes; ++l) p_[k][c][l] = in.p[k][c][first + l < in.n ? first + l : first];
+  }
+  LanePoint point(Lanes s, Lanes t) {
+    basis(s, bs_, dbs_), basis(t, bt_, dbt_);
+    LanePoint q{splat(0), splat(0), splat(0)};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) add(q, bs_[i] * bt_[j], 4 * i + j);
+    return q;
+  }
+  void derivatives(LanePoint& qs, LanePoint& qt) const {
+    qs = qt = LanePoint{splat(0), splat(0), splat(0)};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        add(qs, dbs_[i] * bt_[j], 4 * i + j);
+        add(qt, bs_[i] * dbt_[j], 4 * i + j);
+      }
+  }
+
+ private:
+  static void basis(Lanes t, Lanes (&b)[4], Lanes (&db)[4]) {
+    const Lanes s = 1.0 - t;
+    b[0] = s * s * s, b[1] = 3.0 * t * s * s, b[2] = 3.0 * t * t * s, b[3] = t * t * t;
+    db[0] = -3.0 * s * s, db[1] = 3.0 * s * s - 6.0 * t * s, db[2] = 6.0 * t * s - 3.0 * t * t, db[3] = 3.0 * t * t;
+  }
+  void add(LanePoint& q, Lanes w, int k) const {
+    q.x += w * p_[k][kX], q.y += w * p_[k][kY], q.w += w * p_[k][kW];
+  }
+  Lanes p_[16][4];
+  Lanes bs_[4], dbs_[4], bt_[4], dbt_[4];
+};
+
 Mask in_square(Lanes s, Lanes t, double margin) {
   return (s >= -margin) & (s <= 1 + margin) & (t >= -margin) & (t <= 1 + margin);
 }
 
+bool folds(const NewtonLanesIn&, int) { return false; }
+bool folds(const NewtonLeavesIn& in, int c) { return in.folds[c]; }
+
 // Centres first .. first + n - 1 (n at most kLanes), a lane each; a lane that has stopped keeps
 // its numbers while the others go on.
-void solve_group(const NewtonLanesIn& in, int first, int n, NewtonLanesOut& out) {
-  Net net(in.a);
+template <class Net, class In>
+void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) {
   Lanes cx{}, cy{}, next_s{}, next_t{};
-  Mask active{};
+  Mask active{}, may_fold{};
   for (int k = 0; k < kLanes; ++k) {
     const int c = first + (k < n ? k : 0);
     cx[k] = in.cx[c], cy[k] = in.cy[c], next_s[k] = in.s[c], next_t[k] = in.t[c];
     active[k] = k < n ? -1 : 0;
+    may_fold[k] = folds(in, c) ? -1 : 0;
   }
   Lanes at_s = next_s, at_t = next_t, residual = splat(__DBL_MAX__);
   Lanes ds_x = splat(1), ds_y = splat(0), dt_x = splat(0), dt_y = splat(1);
@@ -99,8 +141,8 @@ void solve_group(const NewtonLanesIn& in, int first, int n, NewtonLanesOut& out)
     const Mask near = in_square(next_s, next_t, kStepNearPiece);
     outside |= active & ~near;
     active &= near;
-    count(near_tests, active);
-    const Mask inside = in_square(next_s, next_t, kStepInPiece);
+    count(near_tests, active & ~may_fold);
+    const Mask inside = in_square(next_s, next_t, kStepInPiece) | may_fold;
     outside |= active & ~inside;
     active &= inside;
   }
@@ -123,8 +165,17 @@ void solve_group(const NewtonLanesIn& in, int first, int n, NewtonLanesOut& out)
 
 void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLanesIn& in, NewtonLanesOut& out) {
   out.points = out.residuals = out.derivations = out.updates = out.near_tests = 0;
+  lanes::Net net(in.a);
   for (int first = 0; first < in.n; first += lanes::kLanes)
-    lanes::solve_group(in, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+    lanes::solve_group(in, net, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+}
+
+void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLeavesIn& in, NewtonLanesOut& out) {
+  out.points = out.residuals = out.derivations = out.updates = out.near_tests = 0;
+  for (int first = 0; first < in.n; first += lanes::kLanes) {
+    lanes::BernsteinLanes net(in, first);
+    lanes::solve_group(in, net, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+  }
 }
 
 #if FB76_LANE_WIDTH == 2
@@ -139,11 +190,17 @@ bool newton_lanes_avx2_available() {
 
 #ifndef FB76_HAVE_AVX2_LANES
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
+void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 #endif
 
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
-  static const auto solve = newton_lanes_avx2_available() ? newton_in_lanes_4 : newton_in_lanes_2;
-  solve(in, out);
+  static const bool wide = newton_lanes_avx2_available();
+  wide ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+}
+
+void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out) {
+  static const bool wide = newton_lanes_avx2_available();
+  wide ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
 }
 #endif
 

@@ -16,7 +16,7 @@
 
 namespace fb76 {
 
-inline constexpr int kNewtonBatch = 4;  // centres handed over at once
+inline constexpr int kNewtonBatch = 8;  // centres (starts) handed over at once
 // Where a Newton step may land and go on: within kStepNearPiece of the piece's parameter square
 // (beyond it the centre is another piece's), and, where the piece cannot fold, within kStepInPiece.
 inline constexpr double kStepNearPiece = 3;
@@ -29,6 +29,17 @@ struct NewtonLanesIn {
   int max_steps;
   int n;  // centres, at most kNewtonBatch
   double cx[kNewtonBatch], cy[kNewtonBatch], s[kNewtonBatch], t[kNewtonBatch];  // the centres; the starts
+};
+
+// Leaves of the subdivision to pixels (cover_centres), a centre and a start a lane, each lane
+// with the net of its own leaf, evaluated by the Bernstein sums as BernsteinNet evaluates it.
+struct NewtonLeavesIn {
+  double p[16][4][kNewtonBatch];  // control point 4i + j of each lane's net: X, Y, E, W
+  double converged;
+  int max_steps;
+  int n;
+  double cx[kNewtonBatch], cy[kNewtonBatch], s[kNewtonBatch], t[kNewtonBatch];
+  bool folds[kNewtonBatch];  // the leaf's image may fold: no second square test
 };
 
 enum class LaneEnd : std::uint8_t { failed, outside, stopped };
@@ -47,11 +58,14 @@ struct NewtonLanesOut {
 
 // The build the processor can run (the widest), chosen once.
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out);
+void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out);
 
 // Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
 // newton_lanes_avx2_available()).
 void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
+void newton_in_lanes_2(const NewtonLeavesIn& in, NewtonLanesOut& out);
 bool newton_lanes_avx2_available();
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
+void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out);
 
 }  // namespace fb76

@@ -429,6 +429,23 @@ struct ScanAnswer {
 }
 
 #ifndef FB76_ARITH
+// What the lanes did, counted as solve_centre counts it on a net of kind Net.
+template <class Net>
+void count_lanes(const NewtonLanesOut& o, SubdivisionCounts& counts) {
+  counts.newton_iterations += o.points, counts.net_evaluations += o.points;
+  counts.ops += o.points * (Net::kPointOps + ops::compares(1)) + o.residuals * kResidualOps +
+                o.derivations * (Net::kDerivativesOps + kDerivativeOps) + o.updates * (kUpdateOps + kSquareTestOps) +
+                o.near_tests * kSquareTestOps;
+}
+
+// How lane k's Newton ended, as solve_centre ends it (`at` where it stopped).
+Solve lane_end(const NewtonLanesOut& o, int k, Vec2& at, Vec2& st, FloatOps& tally) {
+  if (o.end[k] == LaneEnd::failed) return Solve::failed;
+  if (o.end[k] == LaneEnd::outside) return Solve::outside;
+  at = Vec2(o.s[k], o.t[k]);
+  return settle(at, o.residual[k], Vec2(o.ds_x[k], o.ds_y[k]), Vec2(o.dt_x[k], o.dt_y[k]), st, tally);
+}
+
 // The same in SIMD lanes (renderer/newton_lanes.hpp), where the arithmetic is the host's double:
 // the answers and counts are solve_one_by_one's, each settled here as solve_centre settles its.
 class ScanLanes {
@@ -444,18 +461,14 @@ class ScanLanes {
       in_.cx[k] = centres[k].c.x, in_.cy[k] = centres[k].c.y, in_.s[k] = centres[k].start.x, in_.t[k] = centres[k].start.y;
     NewtonLanesOut o;
     newton_in_lanes(in_, o);
-    counts.newton_iterations += o.points, counts.net_evaluations += o.points;
-    counts.ops += o.points * (PowerNet::kPointOps + ops::compares(1)) + o.residuals * kResidualOps +
-                  o.derivations * (PowerNet::kDerivativesOps + kDerivativeOps) +
-                  o.updates * (kUpdateOps + kSquareTestOps) + o.near_tests * kSquareTestOps;
+    count_lanes<PowerNet>(o, counts);
     for (int k = 0; k < n; ++k) {
       ScanAnswer& a = out[k];
-      a.solve = o.end[k] == LaneEnd::failed ? Solve::failed : o.end[k] == LaneEnd::outside ? Solve::outside : Solve::inside;
+      Vec2 at;
+      a.solve = lane_end(o, k, at, a.answer.st, counts.ops);
       if (a.solve != Solve::inside) continue;
-      const Vec2 at(o.s[k], o.t[k]), ds(o.ds_x[k], o.ds_y[k]), dt(o.dt_x[k], o.dt_y[k]);
-      a.solve = settle(at, o.residual[k], ds, dt, a.answer.st, counts.ops);
       a.answer.eye_depth = net_.depth(at);
-      a.jacobian = ScreenJacobian{ds, dt, o.derived[k]};
+      a.jacobian = ScreenJacobian{Vec2(o.ds_x[k], o.ds_y[k]), Vec2(o.dt_x[k], o.dt_y[k]), o.derived[k]};
     }
   }
 
@@ -535,10 +548,11 @@ class Subdivider {
     for (std::uint64_t visits = 0; top_ > 0; ++visits) {
       if (visits == max_visits) {
         counts_.bounded += top_;
-        return;
+        break;
       }
       if (!visit(stack_[top_ - 1])) --top_;
     }
+    flush_leaves();
   }
 
  private:
@@ -644,43 +658,125 @@ class Subdivider {
   }
 
   // Of a leaf that holds a centre: the 1976 program found its centres again (kCentreRangeOps).
+  // Where the image of the leaf may fold over itself (a silhouette runs through it), one centre
+  // can have two preimages in the leaf, and Newton from the middle may find only the one outside:
+  // start from the four quarters as well, and of the answers inside the depth range keep the
+  // nearest (the one the eye sees; the other lies behind the fold).
   void cover_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen) {
     const auto [x_first, x_last, y_first, y_last] = centres;
     counts_.ops += kCentreRangeOps;
-    // Where the image of the leaf may fold over itself (a silhouette runs through it), one
-    // centre can have two preimages in the leaf, and Newton from the middle may find only the
-    // one outside: start from the four quarters as well, and of the answers inside the depth
-    // range keep the nearest (the one the eye sees; the other lies behind the fold).
-    static constexpr std::array<Vec2, kNewtonStarts> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
-                                                               Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
     const bool folds = may_fold(screen);
     counts_.ops += kMayFoldOps;
-    const std::size_t starts = folds ? kStarts.size() : 1;
-    BernsteinNet net(piece.net);
-    for (int y = y_first; y <= y_last; ++y) {
-      for (int x = x_first; x <= x_last; ++x) {
-        std::optional<Answer> nearest;
-        bool failed = false, found = false;
-        for (std::size_t k = 0; k < starts; ++k) {
-          Answer a{};
-          const Solve r = solve_centre(net, Vec2(x + 0.5, y + 0.5), kStarts[k], folds, a.st.x, a.st.y,
-                                       a.eye_depth, counts_);
-          failed = failed || r == Solve::failed;
-          if (r != Solve::inside) continue;
-          found = true;
-          counts_.ops += kClipTestOps;
-          if (a.eye_depth < clip_.near || a.eye_depth > clip_.far) {
-            ++counts_.clipped;
-            continue;
-          }
-          counts_.ops += ops::compares(1);
-          if (!nearest || a.eye_depth < nearest->eye_depth) nearest = a;
-        }
-        if (nearest) emit_centre(piece, screen, x, y, *nearest);
-        if (failed && !found) ++counts_.newton_failures;
-      }
-    }
+    for (int y = y_first; y <= y_last; ++y)
+      for (int x = x_first; x <= x_last; ++x) cover_centre(piece, leaf_centre(piece, screen, x, y, folds));
   }
+
+  static constexpr std::array<Vec2, kNewtonStarts> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
+                                                             Vec2(0.2, 0.8), Vec2(0.8, 0.8)};
+
+  // A centre of a leaf: its fragment but for the point found, and how many starts it takes.
+  struct LeafCentre {
+    Fragment f;
+    Real u0, v0, du, dv;
+    bool folds;
+    int starts;
+  };
+
+  static LeafCentre leaf_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, bool folds) {
+    const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
+    return {Fragment{x, y, 0, 0, 0, {screen[0], screen[3], screen[12], screen[15]},
+                     {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}},
+            piece.u0, piece.v0, piece.du, piece.dv, folds, folds ? kNewtonStarts : 1};
+  }
+
+  // Takes up a centre's answers, start by start: the nearest inside the depth range is emitted,
+  // and a centre whose starts found nothing inside, one of them failing, is a failure.
+  template <class AnswerOf>  // (k) -> the Solve of start k, its Answer filled when inside
+  void take_up(LeafCentre c, const AnswerOf& answer_of) {
+    std::optional<Answer> nearest;
+    bool failed = false, found = false;
+    for (int k = 0; k < c.starts; ++k) {
+      Answer a{};
+      const Solve r = answer_of(k, a);
+      failed = failed || r == Solve::failed;
+      if (r != Solve::inside) continue;
+      found = true;
+      counts_.ops += kClipTestOps;
+      if (a.eye_depth < clip_.near || a.eye_depth > clip_.far) {
+        ++counts_.clipped;
+        continue;
+      }
+      counts_.ops += ops::compares(1);
+      if (!nearest || a.eye_depth < nearest->eye_depth) nearest = a;
+    }
+    if (nearest) {
+      counts_.ops += kEmitCentreOps;
+      c.f.u = c.u0 + nearest->st.x * c.du, c.f.v = c.v0 + nearest->st.y * c.dv, c.f.eye_depth = nearest->eye_depth;
+      emit_(c.f);
+    }
+    if (failed && !found) ++counts_.newton_failures;
+  }
+
+#ifdef FB76_ARITH
+  // In a mode's arithmetic, one start after another, now.
+  void cover_centre(const Piece& piece, const LeafCentre& c) {
+    BernsteinNet net(piece.net);
+    const Vec2 centre(c.f.x + 0.5, c.f.y + 0.5);
+    take_up(c, [&](int k, Answer& a) {
+      return solve_centre(net, centre, kStarts[k], c.folds, a.st.x, a.st.y, a.eye_depth, counts_);
+    });
+  }
+  void flush_leaves() {}
+#else
+  // In double, kNewtonBatch starts at a time in SIMD lanes (renderer/newton_lanes.hpp), each lane
+  // on a copy of its leaf's net; the centres are taken up in the order they came, so the
+  // fragments go out in the same order, before any other (flush_leaves).
+  void cover_centre(const Piece& piece, const LeafCentre& c) {
+    NewtonLeavesIn& in = leaf_lanes_;
+    if (in.n + c.starts > kNewtonBatch) flush_leaves();
+    for (int k = 0; k < c.starts; ++k) {
+      const int e = in.n++;
+      for (int i = 0; i < 16; ++i)
+        for (int j = 0; j < 4; ++j) in.p[i][j][e] = piece.net.p[i][j];
+      in.cx[e] = c.f.x + 0.5, in.cy[e] = c.f.y + 0.5, in.s[e] = kStarts[k].x, in.t[e] = kStarts[k].y;
+      in.folds[e] = c.folds;
+    }
+    waiting_[waiting_n_++] = c;
+  }
+
+  void flush_leaves() {
+    NewtonLeavesIn& in = leaf_lanes_;
+    if (in.n == 0) return;
+    NewtonLanesOut o;
+    newton_in_lanes(in, o);
+    count_lanes<BernsteinNet>(o, counts_);
+    int first = 0;
+    for (int w = 0; w < waiting_n_; ++w) {
+      take_up(waiting_[w], [&](int k, Answer& a) {
+        Vec2 at;
+        const Solve r = lane_end(o, first + k, at, a.st, counts_.ops);
+        if (r == Solve::inside) a.eye_depth = depth_in_lane(first + k, at);
+        return r;
+      });
+      first += waiting_[w].starts;
+    }
+    in.n = 0, waiting_n_ = 0;
+  }
+
+  // The eye depth at st of lane e's net: the Bernstein sums of its third coordinate, in point_of's order.
+  Real depth_in_lane(int e, Vec2 st) const {
+    const CubicBasis bs(st.x), bt(st.y);
+    Real z = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) z += (bs.b[i] * bt.b[j]) * leaf_lanes_.p[4 * i + j][2][e];
+    return z;
+  }
+
+  NewtonLeavesIn leaf_lanes_{.p = {}, .converged = kConverged, .max_steps = kNewtonSteps, .n = 0, .cx = {}, .cy = {},
+                             .s = {}, .t = {}, .folds = {}};
+  std::array<LeafCentre, kNewtonBatch> waiting_;
+  int waiting_n_ = 0;
+#endif
 
   // The direct scan: a piece a few pixels across whose image is within kScanFlat of the bilinear
   // map of its corners and cannot fold has each centre's preimage found by Newton on its own net,
@@ -777,6 +873,7 @@ class Subdivider {
     std::array<ScanStart, kNewtonBatch> batch;
     std::array<ScanAnswer, kNewtonBatch> answers;
     int n = 0;
+    flush_leaves();  // the leaves before this piece go out first
     const auto solve_batch = [&] {
       lanes.solve(batch.data(), n, answers.data(), counts_);
       for (int k = 0; k < n; ++k) emit_if_covered(piece, net, batch[k], answers[k]);
@@ -836,14 +933,6 @@ class Subdivider {
       f.corner_uv[k] = abs(det) > 0 ? uv + Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det : uv;
     }
     emit_(f);
-  }
-
-  void emit_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, const Answer& a) {
-    counts_.ops += kEmitCentreOps;
-    const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
-    emit_(Fragment{x, y, piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv, a.eye_depth,
-                   {screen[0], screen[3], screen[12], screen[15]},
-                   {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}});
   }
 
   void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {

@@ -1,6 +1,7 @@
-// The direct scan's Newton lanes (renderer/newton_lanes.hpp): every lane ends where its centre
-// alone ends, with the same counts, at either width; and where a lane says it stopped, the net's
-// point there is the centre to Newton's goal (evaluated here apart, in plain double).
+// Newton's lanes (renderer/newton_lanes.hpp), on a scanned piece's power-basis net and on
+// leaves' Bernstein nets: every lane ends where its centre alone ends, with the same counts, at
+// either width; and where a lane says it stopped, the net's point there is the centre to Newton's
+// goal (evaluated here apart, in plain double).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,6 +46,43 @@ void centres(std::mt19937& rng, NewtonLanesIn& in, int n) {
   }
 }
 
+// Leaves about a pixel across near (300, 200), each lane its own, in the Bernstein form of their
+// square; every third one may fold (no second square test).
+NewtonLeavesIn leaves(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> small(-0.08, 0.08), cell(0, 4), start(-0.2, 1.2);
+  NewtonLeavesIn in{};
+  in.converged = kGoal, in.max_steps = 40, in.n = n;
+  for (int e = 0; e < n; ++e) {
+    const double x0 = 300 + std::floor(cell(rng)), y0 = 200 + std::floor(cell(rng)), w = 10 + cell(rng);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double x = x0 + 1.2 * i / 3 + small(rng), y = y0 + 1.1 * j / 3 + 0.2 * i / 3 + small(rng);
+        const double wk = w * (1 + 0.01 * i);
+        in.p[4 * i + j][0][e] = x * wk, in.p[4 * i + j][1][e] = y * wk;
+        in.p[4 * i + j][2][e] = in.p[4 * i + j][3][e] = wk;
+      }
+    in.cx[e] = x0 + 0.5 + std::floor(cell(rng) / 2) - 1, in.cy[e] = y0 + 0.5 + std::floor(cell(rng) / 2) - 1;
+    in.s[e] = start(rng), in.t[e] = start(rng);
+    in.folds[e] = rng() % 3 == 0;
+  }
+  return in;
+}
+
+NewtonLeavesIn alone(const NewtonLeavesIn& in, int k) {
+  NewtonLeavesIn one = in;
+  one.n = 1;
+  for (int i = 0; i < 16; ++i)
+    for (int c = 0; c < 4; ++c) one.p[i][c][0] = in.p[i][c][k];
+  one.cx[0] = in.cx[k], one.cy[0] = in.cy[k], one.s[0] = in.s[k], one.t[0] = in.t[k], one.folds[0] = in.folds[k];
+  return one;
+}
+
+NewtonLanesIn alone(const NewtonLanesIn& in, int k) {
+  NewtonLanesIn one = in;
+  one.n = 1, one.cx[0] = in.cx[k], one.cy[0] = in.cy[k], one.s[0] = in.s[k], one.t[0] = in.t[k];
+  return one;
+}
+
 void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, int j) {
   EXPECT_EQ(a.end[i], b.end[j]);
   for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
@@ -55,8 +93,18 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
 
 std::uint64_t tally(const NewtonLanesOut& o) { return o.points + o.residuals + o.derivations + o.updates + o.near_tests; }
 
+// Lane k's screen point at (s, t), summed directly over the Bernstein basis.
+void screen_point(const NewtonLeavesIn& in, int k, double s, double t, double& x, double& y) {
+  const auto b = [](int i, double u) { return (i == 0 || i == 3 ? 1 : 3) * std::pow(u, i) * std::pow(1 - u, 3 - i); };
+  double q[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int c = 0; c < 4; ++c) q[c] += in.p[4 * i + j][c][k] * b(i, s) * b(j, t);
+  x = q[0] / q[3], y = q[1] / q[3];
+}
+
 // The net's screen point at (s, t), summed directly over the power basis.
-void screen_point(const NewtonLanesIn& in, double s, double t, double& x, double& y) {
+void screen_point(const NewtonLanesIn& in, int, double s, double t, double& x, double& y) {
   double q[4] = {0, 0, 0, 0};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
@@ -64,26 +112,30 @@ void screen_point(const NewtonLanesIn& in, double s, double t, double& x, double
   x = q[0] / q[3], y = q[1] / q[3];
 }
 
-void check_width(void (*solve)(const NewtonLanesIn&, NewtonLanesOut&)) {
+NewtonLanesIn pieces(std::mt19937& rng, int n) {
+  NewtonLanesIn in = piece(rng);
+  centres(rng, in, n);
+  return in;
+}
+
+template <class In>
+void check_width(void (*solve)(const In&, NewtonLanesOut&), In (*make)(std::mt19937&, int)) {
   std::mt19937 rng(1976);
   int ends[3] = {0, 0, 0};
   for (int trial = 0; trial < 2000; ++trial) {
-    NewtonLanesIn in = piece(rng);
-    centres(rng, in, 1 + trial % kNewtonBatch);
+    const In in = make(rng, 1 + trial % kNewtonBatch);
     NewtonLanesOut together{};
     solve(in, together);
     std::uint64_t alone_tally = 0, alone_points = 0;
     for (int k = 0; k < in.n; ++k) {
-      NewtonLanesIn one = in;
-      one.n = 1, one.cx[0] = in.cx[k], one.cy[0] = in.cy[k], one.s[0] = in.s[k], one.t[0] = in.t[k];
-      NewtonLanesOut alone{};
-      solve(one, alone);
-      expect_same_lane(together, k, alone, 0);
-      alone_tally += tally(alone), alone_points += alone.points;
+      NewtonLanesOut one{};
+      solve(alone(in, k), one);
+      expect_same_lane(together, k, one, 0);
+      alone_tally += tally(one), alone_points += one.points;
       ++ends[static_cast<int>(together.end[k])];
       if (together.end[k] == LaneEnd::stopped && together.residual[k] < kGoal) {
         double x, y;
-        screen_point(in, together.s[k], together.t[k], x, y);
+        screen_point(in, k, together.s[k], together.t[k], x, y);
         EXPECT_NEAR(x, in.cx[k], 1e-8);
         EXPECT_NEAR(y, in.cy[k], 1e-8);
       }
@@ -91,25 +143,16 @@ void check_width(void (*solve)(const NewtonLanesIn&, NewtonLanesOut&)) {
     EXPECT_EQ(together.points, alone_points);
     EXPECT_EQ(tally(together), alone_tally);
   }
-  // Every way of ending was met: the centres inside the piece, those beyond it and the starts
-  // that fail.
+  // The centres inside the piece and those beyond it were both met.
   EXPECT_GT(ends[static_cast<int>(LaneEnd::stopped)], 1000);
   EXPECT_GT(ends[static_cast<int>(LaneEnd::outside)], 100);
 }
 
-TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnTwoLanes) { check_width(newton_in_lanes_2); }
-
-TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnFourLanes) {
-  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
-  check_width(newton_in_lanes_4);
-}
-
-TEST(NewtonLanes, TheWidthsGiveTheSameNumbers) {
-  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
+template <class In>
+void check_widths_agree(In (*make)(std::mt19937&, int)) {
   std::mt19937 rng(2026);
   for (int trial = 0; trial < 2000; ++trial) {
-    NewtonLanesIn in = piece(rng);
-    centres(rng, in, 1 + trial % kNewtonBatch);
+    const In in = make(rng, 1 + trial % kNewtonBatch);
     NewtonLanesOut two{}, four{};
     newton_in_lanes_2(in, two);
     newton_in_lanes_4(in, four);
@@ -118,11 +161,48 @@ TEST(NewtonLanes, TheWidthsGiveTheSameNumbers) {
   }
 }
 
-// A start where W is not positive fails at once, as solve_centre's does, and is counted once.
+using PieceSolve = void (*)(const NewtonLanesIn&, NewtonLanesOut&);
+using LeafSolve = void (*)(const NewtonLeavesIn&, NewtonLanesOut&);
+
+TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnTwoLanes) {
+  check_width(static_cast<PieceSolve>(newton_in_lanes_2), pieces);
+  check_width(static_cast<LeafSolve>(newton_in_lanes_2), leaves);
+}
+
+TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnFourLanes) {
+  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
+  check_width(static_cast<PieceSolve>(newton_in_lanes_4), pieces);
+  check_width(static_cast<LeafSolve>(newton_in_lanes_4), leaves);
+}
+
+TEST(NewtonLanes, TheWidthsGiveTheSameNumbers) {
+  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
+  check_widths_agree(pieces);
+  check_widths_agree(leaves);
+}
+
+// A leaf that may fold takes no second square test: a step landing between half a square and
+// three squares beyond goes on where, on a leaf that cannot fold, it ends outside.
+TEST(NewtonLanes, AFoldingLeafGoesOnWhereAFlatOneStops) {
+  std::mt19937 rng(11);
+  int differ = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    NewtonLeavesIn in = leaves(rng, 1);
+    in.s[0] = 2.0, in.t[0] = 0.5;  // a start far out: its first step lands well beyond half a square
+    in.folds[0] = false;
+    NewtonLanesOut flat{}, folding{};
+    newton_in_lanes(in, flat);
+    in.folds[0] = true;
+    newton_in_lanes(in, folding);
+    EXPECT_LE(folding.near_tests, 0u);
+    differ += flat.end[0] != folding.end[0] || flat.points != folding.points;
+  }
+  EXPECT_GT(differ, 0);
+}
+
 TEST(NewtonLanes, AStartBehindTheEyeFails) {
   std::mt19937 rng(7);
-  NewtonLanesIn in = piece(rng);
-  centres(rng, in, 2);
+  NewtonLanesIn in = pieces(rng, 2);
   in.s[1] = -1000;  // W = 20 + 0.4 s goes through zero well before
   NewtonLanesOut out{};
   newton_in_lanes(in, out);

@@ -157,6 +157,39 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
   }
 }
 
+// Rows first_row .. first_row + n - 1 of the starts, a row a lane: Subdivider::bilinear_preimage's
+// steps, component by component in the same order; a lane whose determinant vanishes stops
+// stepping for that centre, as its loop breaks.
+void bilinear_rows(const BilinearStartsIn& in, int first_row, int n, BilinearStartsOut& out) {
+  const auto corner = [&](int k, int c) { return in.corner[k][c]; };
+  Lanes cy{}, s = splat(0.5), t = splat(0.5);
+  for (int k = 0; k < kLanes; ++k) cy[k] = in.y_first + first_row + (k < n ? k : 0) + 0.5;
+  const double e_u[2] = {corner(2, 0) - corner(0, 0), corner(2, 1) - corner(0, 1)};  // s[12] - s[0]
+  const double f_u[2] = {corner(3, 0) - corner(1, 0), corner(3, 1) - corner(1, 1)};  // s[15] - s[3]
+  const double e_v[2] = {corner(1, 0) - corner(0, 0), corner(1, 1) - corner(0, 1)};  // s[3] - s[0]
+  const double f_v[2] = {corner(3, 0) - corner(2, 0), corner(3, 1) - corner(2, 1)};  // s[15] - s[12]
+  for (int column = 0; column < in.columns; ++column) {
+    const double cx = in.x_first + column + 0.5;
+    Mask stepping = splat(0) == splat(0);
+    const int steps = column == 0 ? in.first_steps : in.next_steps;
+    for (int step = 0; step < steps; ++step) {
+      const Lanes one_s = 1.0 - s, one_t = 1.0 - t;
+      const auto map = [&](int c) {
+        return one_s * (one_t * corner(0, c) + t * corner(1, c)) + s * (one_t * corner(2, c) + t * corner(3, c));
+      };
+      const Lanes fx = map(0) - cx, fy = map(1) - cy;
+      const Lanes ds_x = one_t * e_u[0] + t * f_u[0], ds_y = one_t * e_u[1] + t * f_u[1];
+      const Lanes dt_x = one_s * e_v[0] + s * f_v[0], dt_y = one_s * e_v[1] + s * f_v[1];
+      const Lanes det = ds_x * dt_y - ds_y * dt_x;
+      stepping &= abs(det) > 0;
+      if (!any(stepping)) break;
+      s = select(stepping, s - (fx * dt_y - fy * dt_x) / det, s);
+      t = select(stepping, t - (ds_x * fy - ds_y * fx) / det, t);
+    }
+    for (int k = 0; k < n; ++k) out.s[first_row + k][column] = s[k], out.t[first_row + k][column] = t[k];
+  }
+}
+
 }  // namespace
 }  // namespace FB76_LANES_NAME(FB76_LANE_WIDTH)
 
@@ -178,6 +211,14 @@ void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLeavesIn& in, NewtonLanesOut&
   }
 }
 
+#define FB76_STARTS_ENTRY_(width) bilinear_starts_##width
+#define FB76_STARTS_ENTRY(width) FB76_STARTS_ENTRY_(width)
+
+void FB76_STARTS_ENTRY(FB76_LANE_WIDTH)(const BilinearStartsIn& in, BilinearStartsOut& out) {
+  for (int first = 0; first < in.rows; first += lanes::kLanes)
+    lanes::bilinear_rows(in, first, in.rows - first < lanes::kLanes ? in.rows - first : lanes::kLanes, out);
+}
+
 #if FB76_LANE_WIDTH == 2
 // The baseline build also chooses between the two.
 bool newton_lanes_avx2_available() {
@@ -191,7 +232,13 @@ bool newton_lanes_avx2_available() {
 #ifndef FB76_HAVE_AVX2_LANES
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
+void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out) { bilinear_starts_2(in, out); }
 #endif
+
+void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out) {
+  static const bool wide = newton_lanes_avx2_available();
+  wide ? bilinear_starts_4(in, out) : bilinear_starts_2(in, out);
+}
 
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
   static const bool wide = newton_lanes_avx2_available();

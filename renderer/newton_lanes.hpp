@@ -56,16 +56,32 @@ struct NewtonLanesOut {
   std::uint64_t points, residuals, derivations, updates, near_tests;
 };
 
+// The starts of a scanned piece's centres: Newton on the bilinear map of the screen points of its
+// net's corners, from the middle of the square at a row's first centre (first_steps) and from the
+// centre before after it (next_steps), each row's centres in turn, rows side by side in the lanes.
+inline constexpr int kScanSpan = 17;  // centres of a scanned piece each way, at most
+struct BilinearStartsIn {
+  double corner[4][2];  // the corners (0, 0), (0, 1), (1, 0), (1, 1) on screen
+  int x_first, columns, y_first, rows;  // at most kScanSpan each
+  int first_steps, next_steps;
+};
+struct BilinearStartsOut {
+  double s[kScanSpan][kScanSpan], t[kScanSpan][kScanSpan];  // [row][column]
+};
+
 // The build the processor can run (the widest), chosen once.
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out);
+void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out);
 
 // Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
 // newton_lanes_avx2_available()).
 void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_2(const NewtonLeavesIn& in, NewtonLanesOut& out);
+void bilinear_starts_2(const BilinearStartsIn& in, BilinearStartsOut& out);
 bool newton_lanes_avx2_available();
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out);
+void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out);
 
 }  // namespace fb76

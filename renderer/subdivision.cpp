@@ -859,6 +859,44 @@ class Subdivider {
     return reach;
   }
 
+  // Every centre's start: its preimage under the bilinear map (bilinear_preimage), from the middle
+  // at a row's first centre and from the centre before after it.
+#ifndef FB76_ARITH
+  // In double, rows side by side in SIMD lanes (renderer/newton_lanes.hpp): the same steps.
+  class BilinearStarts {
+   public:
+    BilinearStarts(const std::array<Vec2, 16>& screen, const CentreRange& r) {
+      BilinearStartsIn in{{}, r.x_first, r.x_last - r.x_first + 1, r.y_first, r.y_last - r.y_first + 1,
+                          kBilinearSteps, kBilinearStepsOnTheRow};
+      const std::array<Vec2, 4> corners = {screen[0], screen[3], screen[12], screen[15]};
+      for (int k = 0; k < 4; ++k) in.corner[k][0] = corners[k].x, in.corner[k][1] = corners[k].y;
+      bilinear_starts(in, grid_);
+    }
+    Vec2 at(int column, int row) const { return Vec2(grid_.s[row][column], grid_.t[row][column]); }
+
+   private:
+    BilinearStartsOut grid_;
+  };
+#else
+  class BilinearStarts {
+   public:
+    BilinearStarts(const std::array<Vec2, 16>& screen, const CentreRange& r) {
+      for (int y = r.y_first; y <= r.y_last; ++y) {
+        Vec2 start(0.5, 0.5);
+        for (int x = r.x_first; x <= r.x_last; ++x) {
+          const int steps = x == r.x_first ? kBilinearSteps : kBilinearStepsOnTheRow;
+          grid_[y - r.y_first][x - r.x_first] = start = bilinear_preimage(screen, Vec2(x + 0.5, y + 0.5), start, steps);
+        }
+      }
+    }
+    Vec2 at(int column, int row) const { return grid_[row][column]; }
+
+   private:
+    std::array<std::array<Vec2, kScanSpan>, kScanSpan> grid_;
+  };
+#endif
+  static_assert(kScanSize + 1 <= kScanSpan, "a scanned piece's centres fit the starts' grid");
+
   static bool in_square(Vec2 st, Vec2 reach) {
     return st.x >= -reach.x && st.x <= 1 + reach.x && st.y >= -reach.y && st.y <= 1 + reach.y;
   }
@@ -879,12 +917,12 @@ class Subdivider {
       for (int k = 0; k < n; ++k) emit_if_covered(piece, net, batch[k], answers[k]);
       n = 0;
     };
+    const BilinearStarts starts(screen, centres);
     for (int y = y_first; y <= y_last; ++y) {
-      Vec2 start(0.5, 0.5);
       for (int x = x_first; x <= x_last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
         const int steps = x == x_first ? kBilinearSteps : kBilinearStepsOnTheRow;
-        start = bilinear_preimage(screen, c, start, steps);
+        const Vec2 start = starts.at(x - x_first, y - y_first);
         counts_.ops += steps * kBilinearStepOps + kSquareTestOps;
         if (!in_square(start, reach)) continue;  // no point of the piece comes near c
         batch[n++] = ScanStart{c, start, x, y};

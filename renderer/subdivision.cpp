@@ -691,7 +691,7 @@ class Subdivider {
 
   // Takes up a centre's answers, start by start: the nearest inside the depth range is emitted,
   // and a centre whose starts found nothing inside, one of them failing, is a failure.
-  template <class AnswerOf>  // (k) -> the Solve of start k, its Answer filled when inside
+  template <class AnswerOf>  // (k, a) -> the Solve of start k, filling a when inside
   void take_up(LeafCentre c, const AnswerOf& answer_of) {
     std::optional<Answer> nearest;
     bool failed = false, found = false;

@@ -1,7 +1,8 @@
 // The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4 with
-// AVX2; renderer/CMakeLists.txt). Each lane repeats solve_centre (renderer/subdivision.cpp) for
-// a piece that cannot fold, on PowerNet's sums, operation for operation: a test compares the
-// widths with each other and the pictures with those of one centre at a time.
+// AVX2; renderer/CMakeLists.txt). Each lane repeats solve_centre (renderer/subdivision.cpp) on
+// PowerNet's or BernsteinNet's sums, and bilinear_preimage, operation for operation:
+// tests/renderer/newton_lanes_test.cpp compares each lane with its centre alone and the widths
+// with each other.
 #include "renderer/newton_lanes.hpp"
 
 #include "renderer/lanes.hpp"

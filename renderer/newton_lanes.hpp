@@ -1,8 +1,10 @@
-// Newton's method at the pixel centres of a piece that the direct scan solves
-// (renderer/subdivision.cpp, scan_centres), several centres at once in SIMD lanes: each lane takes
-// exactly the steps, tests and counts of solve_centre for its centre alone (the same IEEE
-// operations one by one), so every answer and every count is the same; only the chains of
-// dependent operations of several centres overlap instead of running one after the other.
+// Newton's method at pixel centres, several at once in SIMD lanes (renderer/subdivision.cpp): the
+// centres of a piece the direct scan solves, on its power-basis net; the leaves' starts of the
+// subdivision to pixels, each lane on its own leaf's Bernstein net; and the direct scan's starts,
+// Newton on the bilinear map of a piece's corners. Each lane takes exactly the steps, tests and
+// counts that its centre alone would (the same IEEE operations one by one), so every answer and
+// every count is the same; only the chains of dependent operations of several centres overlap
+// instead of running one after the other.
 //
 // The lanes are compiled twice from renderer/newton_lanes.cpp: two to a vector for any x86-64
 // (SSE2), and on x86-64 four to a vector with AVX2, chosen when first used if the processor has

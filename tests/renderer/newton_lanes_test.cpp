@@ -21,7 +21,8 @@ NewtonLanesIn piece(std::mt19937& rng) {
   std::uniform_real_distribution<double> small(-0.3, 0.3);
   NewtonLanesIn in{};
   const double w0 = 20, dw_s = 0.4 + small(rng), dw_t = small(rng);
-  // (X, Y) = W (x, y): the screen point times W, so that X / W is the picture's x.
+  // (X, Y) = W0 (x, y) for a polynomial (x, y) about (200, 100), so that X / W is near x, y
+  // where W is near W0.
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       const double x = (i == 0 && j == 0 ? 200 : i == 1 && j == 0 ? 6 : i == 0 && j == 1 ? 1 : i + j <= 3 ? small(rng) : 0);

@@ -11,9 +11,9 @@ add_library(fb76_renderer
   depth_range.cpp
   environment.cpp
   fixed_point.cpp
-  newton_lanes.cpp
   fp11_float.cpp
   newell_format.cpp
+  newton_lanes.cpp
   oiio_texture_filter.cpp
   orbit_pose.cpp
   render_stats.cpp
@@ -37,9 +37,9 @@ target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm
   PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::FFTW3)
 
-# The direct scan's Newton lanes (renderer/newton_lanes.hpp): two to a vector in the library
-# itself, and on x86-64 four to a vector in a build of their own with AVX2 (and no FMA, which
-# would round differently), which the library chooses when the processor has it.
+# Newton's SIMD lanes (renderer/newton_lanes.hpp): two to a vector in the library itself, and on
+# x86-64 four to a vector in a build of their own with AVX2 (and no FMA, which would round
+# differently), which the library chooses when the processor has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_library(fb76_newton_lanes_4 OBJECT newton_lanes.cpp)
   target_compile_definitions(fb76_newton_lanes_4 PRIVATE FB76_LANE_WIDTH=4)

@@ -194,30 +194,33 @@ void bilinear_rows(const BilinearStartsIn& in, int first_row, int n, BilinearSta
 }  // namespace
 }  // namespace FB76_LANES_NAME(FB76_LANE_WIDTH)
 
-#define FB76_LANES_ENTRY_(width) newton_in_lanes_##width
-#define FB76_LANES_ENTRY(width) FB76_LANES_ENTRY_(width)
+// Each entry's name carries its width: newton_in_lanes_2, bilinear_starts_4, ...
+#define FB76_AT_WIDTH_(name, width) name##_##width
+#define FB76_AT_WIDTH_OF(name, width) FB76_AT_WIDTH_(name, width)
+#define FB76_AT_WIDTH(name) FB76_AT_WIDTH_OF(name, FB76_LANE_WIDTH)
 
-void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLanesIn& in, NewtonLanesOut& out) {
+namespace {
+// Of `total` things, how many the group from `first` takes (in this file alone: its width is the build's).
+constexpr int group_size(int total, int first) { return total - first < lanes::kLanes ? total - first : lanes::kLanes; }
+}  // namespace
+
+void FB76_AT_WIDTH(newton_in_lanes)(const NewtonLanesIn& in, NewtonLanesOut& out) {
   out.points = out.residuals = out.derivations = out.updates = out.near_tests = 0;
   lanes::Net net(in.a);
-  for (int first = 0; first < in.n; first += lanes::kLanes)
-    lanes::solve_group(in, net, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+  for (int first = 0; first < in.n; first += lanes::kLanes) lanes::solve_group(in, net, first, group_size(in.n, first), out);
 }
 
-void FB76_LANES_ENTRY(FB76_LANE_WIDTH)(const NewtonLeavesIn& in, NewtonLanesOut& out) {
+void FB76_AT_WIDTH(newton_in_lanes)(const NewtonLeavesIn& in, NewtonLanesOut& out) {
   out.points = out.residuals = out.derivations = out.updates = out.near_tests = 0;
   for (int first = 0; first < in.n; first += lanes::kLanes) {
     lanes::BernsteinLanes net(in, first);
-    lanes::solve_group(in, net, first, in.n - first < lanes::kLanes ? in.n - first : lanes::kLanes, out);
+    lanes::solve_group(in, net, first, group_size(in.n, first), out);
   }
 }
 
-#define FB76_STARTS_ENTRY_(width) bilinear_starts_##width
-#define FB76_STARTS_ENTRY(width) FB76_STARTS_ENTRY_(width)
-
-void FB76_STARTS_ENTRY(FB76_LANE_WIDTH)(const BilinearStartsIn& in, BilinearStartsOut& out) {
+void FB76_AT_WIDTH(bilinear_starts)(const BilinearStartsIn& in, BilinearStartsOut& out) {
   for (int first = 0; first < in.rows; first += lanes::kLanes)
-    lanes::bilinear_rows(in, first, in.rows - first < lanes::kLanes ? in.rows - first : lanes::kLanes, out);
+    lanes::bilinear_rows(in, first, group_size(in.rows, first), out);
 }
 
 #if FB76_LANE_WIDTH == 2
@@ -236,19 +239,24 @@ void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_i
 void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out) { bilinear_starts_2(in, out); }
 #endif
 
+namespace {
+// Asked once.
+bool four_lanes() {
+  static const bool available = newton_lanes_avx2_available();
+  return available;
+}
+}  // namespace
+
 void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out) {
-  static const bool wide = newton_lanes_avx2_available();
-  wide ? bilinear_starts_4(in, out) : bilinear_starts_2(in, out);
+  four_lanes() ? bilinear_starts_4(in, out) : bilinear_starts_2(in, out);
 }
 
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
-  static const bool wide = newton_lanes_avx2_available();
-  wide ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+  four_lanes() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
 }
 
 void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out) {
-  static const bool wide = newton_lanes_avx2_available();
-  wide ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+  four_lanes() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
 }
 #endif
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -58,8 +59,9 @@ void check_png_chunks(const std::filesystem::path& path) {
 }
 
 // Rows are read a band at a time and turned to grey at once: the memory grows with what the
-// file really holds, not with what its header claims.
-void read_rows(ImageReader& in, GreyPicture& p) {
+// file really holds, not with what its header claims. A float file's levels beyond [0, 1] are
+// clamped to it; one that is not a number is refused, with its pixel.
+void read_rows(const std::filesystem::path& path, ImageReader& in, GreyPicture& p) {
   const int channels = std::min(in.layout().channels, 3);
   const auto width = static_cast<std::size_t>(p.width);
   constexpr int kRows = 64;
@@ -73,7 +75,11 @@ void read_rows(ImageReader& in, GreyPicture& p) {
     for (std::size_t i = 0; i < n; ++i) {
       const float* px = &rows[i * static_cast<std::size_t>(channels)];
       // Grey (with or without alpha) as it is; colour by luminance.
-      p.pixels.push_back(channels == 3 ? 0.2126f * px[0] + 0.7152f * px[1] + 0.0722f * px[2] : px[0]);
+      const float grey = channels == 3 ? 0.2126f * px[0] + 0.7152f * px[1] + 0.0722f * px[2] : px[0];
+      if (std::isnan(grey))
+        fail(path, "pixel (" + std::to_string(i % width) + ", " + std::to_string(static_cast<std::size_t>(y) + i / width) +
+                       ") is not a number: a grey level from 0 to 1 was expected");
+      p.pixels.push_back(std::clamp(grey, 0.0f, 1.0f));
     }
   }
 }
@@ -87,7 +93,7 @@ GreyPicture read_grey_picture(const std::filesystem::path& path) {
     std::unique_ptr<ImageReader> in = image_library().open(path.string());
     check_size(path, in->layout());
     GreyPicture p{in->layout().width, in->layout().height, {}};
-    read_rows(*in, p);
+    read_rows(path, *in, p);
     in->close();
     return p;
   } catch (const ImageLibraryError& e) {

@@ -15,6 +15,9 @@ Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap
     : width_(width), height_(height), texels_(std::move(texels)), wrap_s_(wrap_s), wrap_t_(wrap_t) {
   if (width <= 0 || height <= 0 || texels_.size() != static_cast<std::size_t>(width) * height)
     throw std::invalid_argument("texture: the texels do not match the size");
+  // The filters rely on it: a texel outside the kernel, weighted zero, must add nothing.
+  if (!std::all_of(texels_.begin(), texels_.end(), [](float x) { return std::isfinite(x); }))
+    throw std::invalid_argument("texture: a texel is not a finite number");
 }
 
 int Texture::wrapped(int i, int n, WrapMode wrap) {

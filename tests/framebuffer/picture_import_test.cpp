@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
@@ -106,6 +108,23 @@ TEST(PictureImport, ReadsOnlyTheFormatItsExtensionNames) {
   test::TempDir dir;
   std::filesystem::copy_file(test::fixture("textures/grid.png"), dir / "grid.tif");
   EXPECT_EQ(error_of(dir / "grid.tif").rfind((dir / "grid.tif").string() + ": cannot read the picture: ", 0), 0u);
+}
+
+// A float picture's grey levels: those beyond [0, 1] are clamped to it (a texture is a
+// reflectance), one that is not a number is refused with its pixel.
+TEST(PictureImport, FloatLevelsAreClampedAndANotANumberIsRefusedWithItsPixel) {
+  test::TempDir dir;
+  const auto write_exr = [&](const std::filesystem::path& path, const std::vector<float>& pixels) {
+    ImageLayout layout;
+    layout.width = 3, layout.height = 2, layout.channels = 1, layout.type = PixelType::f32;
+    std::ofstream(path, std::ios::binary) << image_library().encode(path.string(), layout, pixels.data());
+  };
+  write_exr(dir / "levels.exr", {-0.5f, 0.25f, 2.0f, 1.0f, 0.0f, 0.75f});
+  EXPECT_EQ(read_grey_picture(dir / "levels.exr").pixels, (std::vector<float>{0, 0.25f, 1, 1, 0, 0.75f}));
+  write_exr(dir / "nan.exr", {0, 0, 0, 0, std::nanf(""), 0});
+  EXPECT_EQ(error_of(dir / "nan.exr"), (dir / "nan.exr").string() +
+                                           ": cannot read the picture: pixel (1, 1) is not a number: a grey level "
+                                           "from 0 to 1 was expected");
 }
 
 }  // namespace

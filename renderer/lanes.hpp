@@ -1,8 +1,8 @@
 // FB76_LANE_WIDTH doubles worked on as one (2 unless the file's build says otherwise): GCC's and
 // Clang's vector extension, which becomes SSE2 operations on the baseline x86-64 and AVX2 ones
 // where the build enables it. Each lane is computed exactly as a double alone would be (the same
-// IEEE operations, one by one). Used by renderer/newton_lanes.cpp alone, whose two builds
-// include it at two widths.
+// IEEE operations, one by one). Used by renderer/newton_lanes.cpp, whose two builds include it
+// at two widths, and at the baseline's width by renderer/texture_filter.cpp.
 #pragma once
 
 #include <cstdint>
@@ -33,8 +33,9 @@ inline Lanes select(Mask m, Lanes a, Lanes b) {
   return reinterpret_cast<Lanes>((reinterpret_cast<Mask>(a) & m) | (reinterpret_cast<Mask>(b) & ~m));
 }
 
-// std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b.
-inline Lanes max(Lanes a, Lanes b) { return select(a < b, b, a); }
+// std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b
+// (written so that it becomes one maxpd).
+inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
 
 inline bool any(Mask m) {
   std::int64_t bits = 0;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "renderer/int_floor.hpp"
+#include "renderer/lanes.hpp"
 
 namespace fb76 {
 
@@ -33,10 +34,11 @@ namespace {
 struct Kernel {
   Real radius;  // in pixels
   bool pyramid;
-  Real weight(Real dx, Real dy) const {
-    const Real m = std::max(std::abs(dx), std::abs(dy));
-    if (pyramid) return std::max(Real(0), 1 - m);
-    return m <= radius ? 1 : 0;
+  // Its weights at offsets (dx, dy), lane by lane.
+  lanes::Lanes weights(lanes::Lanes dx, lanes::Lanes dy) const {
+    const lanes::Lanes m = lanes::max(lanes::abs(dx), lanes::abs(dy));
+    if (pyramid) return lanes::max(lanes::splat(0), 1 - m);
+    return lanes::select(m <= radius, lanes::splat(1), lanes::splat(0));
   }
 };
 
@@ -58,26 +60,57 @@ struct TexelMap {
   Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
 };
 
-// 8x8 points over the kernel's square, on the bilinear reconstruction. When none of them is
-// within half a texel of the texture's edges (most), they are read without wrapping: the same
-// numbers, fewer tests.
+// The weighted sum and the sum of weights in two pairs of lanes, each adding every fourth point
+// (of a row of the lattice, or of the reconstruction's points), added together once, at the end,
+// in a fixed order: the same numbers on every machine and thread.
+struct Sums {
+  lanes::Lanes sum[2]{}, weights[2]{};
+  lanes::Mask weighted{};
+  void add(int which, lanes::Lanes w, lanes::Lanes texels) {
+    sum[which] += w * texels;
+    weights[which] += w;
+    lanes::count(weighted, w > 0);
+  }
+  Real total() const { return (sum[0][0] + sum[0][1]) + (sum[1][0] + sum[1][1]); }
+  Real total_weight() const { return (weights[0][0] + weights[0][1]) + (weights[1][0] + weights[1][1]); }
+};
+
+// Two points (s, t) of the bilinear reconstruction at once, where no texel they read wraps or
+// is clamped: Texture::bilinear_inside lane by lane.
+lanes::Lanes bilinear_inside(const Texture& t, lanes::Lanes s, lanes::Lanes tt) {
+  static_assert(lanes::kLanes == 2);
+  const lanes::Lanes x = s - Real(0.5), y = tt - Real(0.5);
+  const int i0 = static_cast<int>(x[0]), i1 = static_cast<int>(x[1]);  // x, y >= 0: their floors
+  const int j0 = static_cast<int>(y[0]), j1 = static_cast<int>(y[1]);
+  const lanes::Lanes ax = x - lanes::Lanes{Real(i0), Real(i1)}, ay = y - lanes::Lanes{Real(j0), Real(j1)};
+  const std::size_t width = static_cast<std::size_t>(t.width());
+  const float* p = t.texels().data() + static_cast<std::size_t>(j0) * width + static_cast<std::size_t>(i0);
+  const float* q = t.texels().data() + static_cast<std::size_t>(j1) * width + static_cast<std::size_t>(i1);
+  const lanes::Lanes c00{p[0], q[0]}, c10{p[1], q[1]}, c01{p[width], q[width]}, c11{p[width + 1], q[width + 1]};
+  return (1 - ay) * ((1 - ax) * c00 + ax * c10) + ay * ((1 - ax) * c01 + ax * c11);
+}
+
+// 8x8 points over the kernel's square, on the bilinear reconstruction, two at a time. When none
+// of them is within half a texel of the texture's edges (most), they are read without wrapping:
+// the same numbers, fewer tests.
 Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
   constexpr int n = 8;
   const Real far = k.radius * (1 - Real(1) / n) + Real(1e-6);  // the farthest point's offset, and some rounding
   const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
   const bool inside = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et);
-  Real sum = 0, weights = 0;
-  std::uint64_t weighted = 0;
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a < n; ++a) {
-      const Real dx = k.radius * (-1 + (2 * a + 1) / Real(n)), dy = k.radius * (-1 + (2 * b + 1) / Real(n));
-      const Real w = k.weight(dx, dy);
-      if (w <= 0) continue;
-      const Real s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
-      sum += w * (inside ? t.bilinear_inside(s, tt) : t.bilinear(s, tt));
-      weights += w;
-      ++weighted;
+  Sums sums;
+  for (int b = 0; b < n; ++b) {
+    const Real dy = k.radius * (-1 + (2 * b + 1) / Real(n));
+    for (int a = 0; a < n; a += 2) {
+      const lanes::Lanes dx = k.radius * (-1 + lanes::Lanes{Real(2 * a + 1), Real(2 * a + 3)} / Real(n));
+      const lanes::Lanes s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
+      const lanes::Lanes texels =
+          inside ? bilinear_inside(t, s, tt) : lanes::Lanes{t.bilinear(s[0], tt[0]), t.bilinear(s[1], tt[1])};
+      // Every point's weight is positive (at most 7/8 of the radius out); zero would add nothing.
+      sums.add(b % 2, k.weights(dx, lanes::splat(dy)), texels);
     }
+  }
+  const std::uint64_t weighted = lanes::total(sums.weighted);
   // Counted once for the 64 points: each one's position and weight, each weighted one's sample.
   stats.ops += std::uint64_t{n * n} * (kSamplePointOps + ops::compares(k.pyramid ? 1 : 0)) +
                weighted * kWeightedSampleOps + kNormalizeOps;
@@ -85,34 +118,105 @@ Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k,
   stats.taps += n * n;
   stats.max_taps = std::max<std::uint64_t>(stats.max_taps, n * n);
   ++stats.magnified;
-  return sum / weights;
+  return sums.total() / sums.total_weight();
 }
+
+// The inverse of a footprint's map: screen offsets (x, y) from texel-space offsets (ds, dt).
+struct ScreenMap {
+  Real i00, i01, i10, i11;
+};
 
 struct ColumnRange {
   int first, last;
 };
 
-// The columns i of a row (dt = its centre's offset from the footprint's, in texels) whose
+// The columns i of each row (dt = its centre's offset from the footprint's, in texels) whose
 // centres can map within the kernel's square |x|, |y| <= radius on screen, where x and y are
-// linear in ds = i + 1/2 - cs. Widened by a column each way: beyond it, x or y exceeds the radius
-// by at least a column's change of it, far more than its rounding (a coefficient under 1e-9 a
+// linear in ds = i + 1/2 - cs: for each of x and y, a band of ds whose centre moves with dt, found
+// once for the footprint. Widened by a column each way: beyond it, x or y exceeds the radius by
+// at least a column's change of it, far more than its rounding (a coefficient under 1e-9 a
 // column does not narrow the range at all).
-ColumnRange columns_under_kernel(Real cs, Real dt, Real i00, Real i01, Real i10, Real i11, Real radius) {
-  constexpr Real kLimit = 1e9;  // far beyond any lattice (kMaxTaps points), and an int
-  Real lo = -kLimit, hi = kLimit;  // of ds
-  const auto narrow = [&](Real slope, Real offset) {
-    if (!(std::abs(slope) > 1e-9)) return;
-    Real a = (-radius - offset) / slope, b = (radius - offset) / slope;
-    if (a > b) std::swap(a, b);
-    lo = std::max(lo, a), hi = std::min(hi, b);
+class ColumnsUnderKernel {
+ public:
+  ColumnsUnderKernel(Real cs, const ScreenMap& s, Real radius)
+      : cs_(cs), x_(band(s.i00, s.i01, radius)), y_(band(s.i10, s.i11, radius)) {}
+
+  ColumnRange of_row(Real dt) const {
+    Real lo = -kLimit, hi = kLimit;  // of ds
+    for (const Band& b : {x_, y_}) {
+      if (!b.narrows) continue;
+      const Real centre = b.centre_per_dt * dt;
+      lo = std::max(lo, centre - b.half), hi = std::min(hi, centre + b.half);
+    }
+    if (!(lo <= hi)) return {1, 0};
+    // Clamped before it is rounded (for the integer conversion); past the limits, far beyond any
+    // lattice, that moves a bound by a column at most.
+    return {floor_int(std::clamp(lo + cs_ - Real(0.5), -kLimit, kLimit)) - 1,
+            ceil_int(std::clamp(hi + cs_ - Real(0.5), -kLimit, kLimit)) + 1};
+  }
+
+ private:
+  static constexpr Real kLimit = 1e9;  // far beyond any lattice (kMaxTaps points), and an int
+  // |slope ds + offset_per_dt dt| <= radius: ds within half of centre_per_dt dt.
+  struct Band {
+    bool narrows;
+    Real centre_per_dt, half;
   };
-  narrow(i00, i01 * dt);
-  narrow(i10, i11 * dt);
-  if (!(lo <= hi)) return {1, 0};
-  // Clamped before it is rounded (for the integer conversion); past the limits, far beyond any
-  // lattice, that moves a bound by a column at most.
-  return {floor_int(std::clamp(lo + cs - Real(0.5), -kLimit, kLimit)) - 1,
-          ceil_int(std::clamp(hi + cs - Real(0.5), -kLimit, kLimit)) + 1};
+  static Band band(Real slope, Real offset_per_dt, Real radius) {
+    if (!(std::abs(slope) > 1e-9)) return {false, 0, 0};
+    return {true, -offset_per_dt / slope, radius / std::abs(slope)};
+  }
+
+  Real cs_;
+  Band x_, y_;
+};
+
+// The columns a row's lattice points read, first, first + stride, ...: wrapped or clamped as
+// the texture says, walked without a division each (step: the stride modulo the width).
+class ColumnWalk {
+ public:
+  ColumnWalk(const Texture& t, int first, int stride, int step)
+      : width_(t.width()), clamp_(t.wrap_s() == WrapMode::clamp), i_(first), stride_(stride),
+        column_(t.column(first)), step_(step) {}
+  int next() {
+    const int c = clamp_ ? std::clamp(i_, 0, width_ - 1) : column_;
+    i_ += stride_;
+    column_ += step_;
+    if (column_ >= width_) column_ -= width_;
+    return c;
+  }
+
+ private:
+  int width_;
+  bool clamp_;
+  int i_, stride_, column_, step_;
+};
+
+// Lattice points first, first + stride, ... <= last of one row, four at a time without
+// branches; texel(i) reads point i's texel, called once for each point in order. A zero weight
+// adds nothing to either sum (texels are finite), so the points outside the kernel need no test.
+template <class TexelOf>
+void add_row(TexelOf texel, int first, int last, int stride, Real cs, Real dt, const ScreenMap& s, const Kernel& k,
+             Sums& sums) {
+  static_assert(lanes::kLanes == 2);
+  const Real x_dt = s.i01 * dt, y_dt = s.i11 * dt;
+  // Points i and i + stride, the second only if both.
+  // The columns of the pair, as doubles (exact), stepped along rather than converted each time.
+  lanes::Lanes columns = {Real(first), Real(first + stride)};
+  const Real pair_step = 2 * Real(stride);
+  const auto add_pair = [&](int which, int i, bool both) {
+    const lanes::Lanes ds = columns + Real(0.5) - cs;
+    columns += pair_step;
+    const lanes::Lanes x = s.i00 * ds + x_dt, y = s.i10 * ds + y_dt;
+    const Real v0 = texel(i), v1 = both ? texel(i + stride) : 0;
+    sums.add(which, k.weights(x, y) * lanes::Lanes{1, both ? Real(1) : Real(0)}, lanes::Lanes{v0, v1});
+  };
+  int i = first;
+  for (; last - i >= 3 * stride; i += 4 * stride) {
+    add_pair(0, i, true);
+    add_pair(1, i + 2 * stride, true);
+  }
+  for (; i <= last; i += 2 * stride) add_pair(0, i, last - i >= stride);
 }
 
 // The texels whose centres fall under the kernel mapped into the texture, each weighted by the
@@ -134,25 +238,29 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   };
   while (lattice(stride) > kMaxTaps) ++stride;
   if (stride > 1) ++stats.strided;
-  Real sum = 0, weights = 0;
+  const ScreenMap screen{i00, i01, i10, i11};
+  const ColumnsUnderKernel under_kernel(m.cs, screen, k.radius);
+  const int step = stride % t.width();
+  Sums sums;
   const std::uint64_t taps = lattice(stride);
-  std::uint64_t weighted = 0;
   for (int j = j0; j <= j1; j += stride) {
     const Real dt = j + Real(0.5) - m.ct;
     const float* row = t.row(j);
     // Only the lattice points of the row where the weight may be positive are weighed (the
     // others add nothing), in the same order: the same sum.
-    const ColumnRange columns = columns_under_kernel(m.cs, dt, i00, i01, i10, i11, k.radius);
+    const ColumnRange columns = under_kernel.of_row(dt);
     const int first = std::max(i0, columns.first), last = std::min(i1, columns.last);
-    for (int i = i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0); i <= last; i += stride) {
-      const Real ds = i + Real(0.5) - m.cs;
-      const Real w = k.weight(i00 * ds + i01 * dt, i10 * ds + i11 * dt);
-      if (w <= 0) continue;
-      sum += w * row[t.column(i)];
-      weights += w;
-      ++weighted;
+    const int start = i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
+    if (start > last) continue;
+    if (start >= 0 && last < t.width()) {
+      add_row([row](int i) { return row[i]; }, start, last, stride, m.cs, dt, screen, k, sums);
+    } else {
+      ColumnWalk walk(t, start, stride, step);
+      add_row([&walk, row](int) { return row[walk.next()]; }, start, last, stride, m.cs, dt, screen, k, sums);
     }
   }
+  const Real sum = sums.total(), weights = sums.total_weight();
+  const std::uint64_t weighted = lanes::total(sums.weighted);
   stats.weighted += weighted;
   stats.ops += taps * (kLatticeTexelOps + ops::compares(k.pyramid ? 1 : 0)) + weighted * kWeightedOps + kNormalizeOps;
   stats.taps += taps;

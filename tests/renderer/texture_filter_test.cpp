@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace fb76 {
 namespace {
@@ -117,6 +119,93 @@ TEST(TextureFilter, PyramidWeightsTheFootprintAsTheTestComputesIt) {
   EXPECT_NEAR(filter_texture(tex, f, FilterKind::pyramid, stats), sum / weights, 1e-9);
 }
 
+Texture random_texture(std::uint32_t seed, WrapMode wrap) {
+  std::vector<float> t(256 * 256);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0, 1);
+  for (float& x : t) x = unit(rng);
+  return Texture(256, 256, std::move(t), wrap);
+}
+
+// A sheared, turned footprint of `texels` texels per pixel across, centred anywhere (at the
+// edges too, where the sum wraps or clamps).
+Footprint sheared_footprint(std::mt19937& rng, Real texels) {
+  std::uniform_real_distribution<Real> unit(0, 1), angle(0, 6.2831853);
+  const Real a = angle(rng), shear = unit(rng) - 0.5, stretch = 1 + unit(rng);
+  const Real scale = texels / 256;
+  Footprint f;
+  const Real u = unit(rng), v = unit(rng);
+  f.uv = Vec2(u, v);
+  f.du_dxy = scale * Vec2(stretch * std::cos(a), -std::sin(a) + shear);
+  f.dv_dxy = scale * Vec2(stretch * std::sin(a), std::cos(a));
+  return f;
+}
+
+// The filter's sum against the definition, computed here over every texel whose centre may
+// fall under the kernel: its preimage on screen through the inverse of the footprint's map,
+// the kernel's weight there, the texel wrapped or clamped by the test's own arithmetic.
+Real definition_sum(const std::vector<float>& texels, WrapMode wrap, const Footprint& f, bool pyramid) {
+  const Real cs = f.uv.x * 256, ct = f.uv.y * 256;
+  const Real j00 = f.du_dxy.x * 256, j01 = f.du_dxy.y * 256, j10 = f.dv_dxy.x * 256, j11 = f.dv_dxy.y * 256;
+  const Real det = j00 * j11 - j01 * j10;
+  const int reach = static_cast<int>(std::abs(j00) + std::abs(j01) + std::abs(j10) + std::abs(j11)) + 2;
+  const auto index = [wrap](int i) { return wrap == WrapMode::clamp ? std::clamp(i, 0, 255) : ((i % 256) + 256) % 256; };
+  double sum = 0, weights = 0;
+  for (int j = static_cast<int>(ct) - reach; j <= static_cast<int>(ct) + reach; ++j)
+    for (int i = static_cast<int>(cs) - reach; i <= static_cast<int>(cs) + reach; ++i) {
+      const double ds = i + 0.5 - cs, dt = j + 0.5 - ct;
+      const double x = (j11 * ds - j01 * dt) / det, y = (-j10 * ds + j00 * dt) / det;
+      const double m = std::max(std::abs(x), std::abs(y));
+      const double w = pyramid ? std::max(0.0, 1 - m) : (m <= 0.5 ? 1.0 : 0.0);
+      sum += w * texels[index(j) * 256 + index(i)], weights += w;
+    }
+  return sum / weights;
+}
+
+TEST(TextureFilter, SumsAreTheDefinitionsOverShearedFootprintsAndAcrossTheEdges) {
+  for (WrapMode wrap : {WrapMode::repeat, WrapMode::clamp}) {
+    const Texture t = random_texture(5, wrap);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<Real> across(4, 9);  // on one lattice: under kMaxTaps texels
+    for (FilterKind kind : {FilterKind::pyramid, FilterKind::catmull}) {
+      FilterStats stats;
+      for (int k = 0; k < 400; ++k) {
+        // The box kernel is half the pyramid's size: twice the texels keep it off the
+        // reconstruction (under 64 texels).
+        const Footprint f = sheared_footprint(rng, across(rng) * (kind == FilterKind::catmull ? 2 : 1));
+        const Real expected = definition_sum(t.texels(), wrap, f, kind == FilterKind::pyramid);
+        ASSERT_NEAR(filter_texture(t, f, kind, stats), expected, 1e-12) << filter_name(kind) << " footprint " << k;
+      }
+      EXPECT_EQ(stats.magnified, 0u) << filter_name(kind);
+      EXPECT_EQ(stats.strided, 0u) << filter_name(kind);
+    }
+  }
+}
+
+// Rows and columns past the edges of a repeating texture are walked (wrapped) rather than
+// read in place: a footprint a whole texture away, where every one of them is, must give the
+// same sum bit for bit, on the texel lattice and on a coarser one. (Centres of a few binary
+// digits keep every offset exact both ways.)
+TEST(TextureFilter, AWholeTextureAwayInARepeatingTextureIsTheSameSum) {
+  const Texture t = random_texture(9, WrapMode::repeat);
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> sixteenths(0, 256 * 16 - 1);
+  for (Real texels : {5.0, 9.0, 150.0}) {
+    FilterStats stats;
+    for (int k = 0; k < 200; ++k) {
+      Footprint f = sheared_footprint(rng, texels);
+      f.uv = Vec2(sixteenths(rng), sixteenths(rng)) / Real(256 * 16);
+      const Real here = filter_texture(t, f, FilterKind::pyramid, stats);
+      for (const Vec2 away : {Vec2(1, 0), Vec2(0, -1), Vec2(-1, 2)}) {
+        Footprint g = f;
+        g.uv += away;
+        ASSERT_EQ(filter_texture(t, g, FilterKind::pyramid, stats), here) << texels << " texels, footprint " << k;
+      }
+    }
+    EXPECT_EQ(stats.strided > 0, texels > 100) << texels;
+  }
+}
+
 TEST(TextureFilter, DegenerateAndEnormousFootprintsStayFiniteAndBounded) {
   const Texture t = ramp_texture();
   FilterStats stats;
@@ -170,6 +259,13 @@ TEST(TextureFilter, BilinearInsideIsBilinearWhereNothingWraps) {
   EXPECT_FALSE(repeat.inside(0.4999999, 1, 1, 1));      // would read column -1, wrapped
   EXPECT_FALSE(repeat.inside(1, kW - 0.5, 1, 1));       // would read column W
   EXPECT_FALSE(repeat.inside(1, 1, 1, kH - 0.4999999));  // would read row H
+}
+
+// The sums add a zero weight's texel too: a texture's texels must all be finite.
+TEST(TextureFilter, ATextureOfANotFiniteTexelIsRefused) {
+  EXPECT_THROW(Texture(2, 1, {0.5f, std::nanf("")}), std::invalid_argument);
+  EXPECT_THROW(Texture(2, 1, {INFINITY, 0.5f}), std::invalid_argument);
+  EXPECT_NO_THROW(Texture(2, 1, {0.0f, 1.0f}));
 }
 
 TEST(TextureFilter, NamesAndTheirList) {

@@ -9,9 +9,12 @@
 namespace fb76 {
 
 Vec2 Environment::latlong(const Vec3& d) {
-  const Real azimuth = std::atan2(d.y, d.x);                       // (-pi, pi]
-  const Real polar = std::acos(std::clamp(d.z / glm::length(d), Real(-1), Real(1)));  // [0, pi]
-  return {(azimuth + std::numbers::pi) / (2 * std::numbers::pi), polar / std::numbers::pi};
+  const Real azimuth = std::atan2(d.y, d.x);  // (-pi, pi]
+  return {(azimuth + std::numbers::pi) / (2 * std::numbers::pi), polar(d)};
+}
+
+Real Environment::polar(const Vec3& d) {
+  return std::acos(std::clamp(d.z / glm::length(d), Real(-1), Real(1))) / std::numbers::pi;  // of [0, pi]
 }
 
 // The offset from the centre, two dot products, the discriminant and its test; the root and
@@ -46,7 +49,7 @@ Real Environment::sample(const Vec3& centre_direction, const std::array<Vec3, 4>
   for (int k = 0; k < 4; ++k) {
     const Vec2 h(corners[k].x, corners[k].y);
     const Real turn = std::atan2(ch.x * h.y - ch.y * h.x, glm::dot(ch, h));
-    corner_st[k] = Vec2(c.x + turn / (2 * std::numbers::pi), latlong(corners[k]).y);
+    corner_st[k] = Vec2(c.x + turn / (2 * std::numbers::pi), polar(corners[k]));
   }
   const Footprint f = footprint_from_corners(c, corner_xy, corner_st, stats.ops);
   return std::clamp(filter_texture(*map, f, filter, stats), Real(0), Real(1));

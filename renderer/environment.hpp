@@ -40,6 +40,8 @@ struct Environment {
   // The lat-long map's (s, t) in [0, 1]^2 of a direction: an ATAN2, a length, an ACOS, and
   // the scaling.
   static Vec2 latlong(const Vec3& direction);
+  // Its t alone: the polar angle, scaled.
+  static Real polar(const Vec3& direction);
   static constexpr FloatOps kLatlongOps = ops::kLength3 + FloatOps{.add = 3, .div = 3, .trig = 2};
   // The direction whose map entry is seen along the reflected ray from p in direction r.
   Vec3 seen_direction(const Vec3& p, const Vec3& r, FloatOps& tally) const;

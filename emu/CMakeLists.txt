@@ -1,6 +1,7 @@
 # emu: the machine. The frame buffer's address map, the Unibus and the frame buffer's device on
 # its I/O page, the program's driver of it, the band program, the emulated clock and its cost
-# table, the run control, memory dumps' descriptions, the files a scene reads, the console.
+# table, the run control, memory dumps' descriptions, the files a scene reads, the console, and
+# how the host's allocator keeps what a picture frees.
 # The fb76 program's commands and the viewer live in the folders below.
 add_library(fb76_emu
   address_map.cpp
@@ -12,6 +13,7 @@ add_library(fb76_emu
   dump_description.cpp
   frame_buffer_device.cpp
   frame_buffer_driver.cpp
+  host_memory.cpp
   job_warnings.cpp
   machine.cpp
   run_control.cpp

@@ -17,6 +17,7 @@ add_executable(fb76_tests
   emu/console_test.cpp
   emu/dump_description_test.cpp
   emu/frame_buffer_device_test.cpp
+  emu/host_memory_test.cpp
   emu/scene_inputs_test.cpp
   emu/stop_description_test.cpp
   emu/unibus_test.cpp

@@ -20,6 +20,7 @@
 #ifdef FB76_HAVE_VIEWER
 #include "emu/commands/view_command.hpp"
 #endif
+#include "emu/host_memory.hpp"
 #include "framebuffer/interruption.hpp"
 #include "framebuffer/memory.hpp"
 #include "framebuffer/output_file.hpp"
@@ -41,6 +42,7 @@ std::string unknown_command(const CLI::App& app, int argc, char** argv) {
 }  // namespace fb76
 
 int main(int argc, char** argv) {
+  fb76::keep_freed_memory();  // pictures one after another reuse what the last one freed
   CLI::App app("fb76: the 1976 Blinn & Newell frame-buffer pipeline, emulated", "fb76");
   app.require_subcommand(1);
   fb76::add_render_command(app);

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "emu/band_scheduler.hpp"
+#include "emu/host_memory.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 
@@ -108,4 +109,12 @@ BENCHMARK(TexturedTeapotPoint)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace fb76
 
-BENCHMARK_MAIN();
+// As fb76's own main does: the pictures reuse what the last one freed (emu/host_memory.hpp).
+int main(int argc, char** argv) {
+  fb76::keep_freed_memory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,23 @@
+#include "emu/host_memory.hpp"
+
+#include <cstdlib>  // a C library header first: it defines __GLIBC__
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace fb76 {
+
+bool keep_freed_memory() {
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+  // Blocks up to 64 MiB come from the heap, and the heap's free top is kept up to 256 MiB: far
+  // above what a picture uses (the memory is 256 KiB, the film 1 MiB), so nothing a picture
+  // frees goes back to the kernel. mallopt answers 1 when it takes a setting.
+  constexpr int kHeapBlocks = 64 << 20, kKeptTop = 256 << 20;
+  return mallopt(M_MMAP_THRESHOLD, kHeapBlocks) == 1 && mallopt(M_TRIM_THRESHOLD, kKeptTop) == 1;
+#else
+  return false;
+#endif
+}
+
+}  // namespace fb76

@@ -1,0 +1,60 @@
+// Freed memory is kept for reuse: after keep_freed_memory(), a picture's worth of large blocks
+// allocated, written and freed again and again faults in no fresh pages after the first time.
+#include "emu/host_memory.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace fb76 {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizerAllocator = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitizerAllocator = true;
+#else
+constexpr bool kSanitizerAllocator = false;
+#endif
+#else
+constexpr bool kSanitizerAllocator = false;
+#endif
+
+long minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// A picture's large blocks, held together and freed together: the film's two planes, the
+// memory, and a band's lists. Every page of each is written.
+void one_picture() {
+  std::vector<std::unique_ptr<std::uint8_t[]>> blocks;
+  for (const std::size_t kib : {512, 512, 256, 384, 768}) {
+    const std::size_t bytes = kib << 10;
+    blocks.emplace_back(new std::uint8_t[bytes]);
+    for (std::size_t at = 0; at < bytes; at += 4096) blocks.back()[at] = static_cast<std::uint8_t>(at >> 12);
+  }
+  volatile std::uint8_t seen = blocks[2][4096];
+  (void)seen;
+}
+
+TEST(HostMemory, PicturesAfterTheFirstFaultInNoFreshPages) {
+  if (kSanitizerAllocator) GTEST_SKIP() << "a sanitizer's allocator keeps its own freed memory";
+#if !defined(__GLIBC__)
+  GTEST_SKIP() << "not glibc";
+#endif
+  ASSERT_TRUE(keep_freed_memory());
+  one_picture();
+  const long before = minor_faults();
+  for (int picture = 0; picture < 20; ++picture) one_picture();
+  // Without it, glibc gives the freed heap top back: 600 fresh pages a picture, 12,000 in all.
+  EXPECT_LT(minor_faults() - before, 100);
+}
+
+}  // namespace
+}  // namespace fb76

@@ -10,10 +10,11 @@ namespace fb76 {
 
 bool keep_freed_memory() {
 #if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
-  // Blocks up to 64 MiB come from the heap, and the heap's free top is kept up to 256 MiB: far
-  // above what a picture uses (the memory is 256 KiB, the film 1 MiB), so nothing a picture
-  // frees goes back to the kernel. mallopt answers 1 when it takes a setting.
-  constexpr int kHeapBlocks = 64 << 20, kKeptTop = 256 << 20;
+  // Blocks up to 4 MiB come from the heap, and the heap's free top is kept up to 16 MiB: above
+  // what a picture's buffers take (the memory is 256 KiB, the film 1 MiB, a band's lists a few
+  // MiB), so what a picture frees is there for the next. Larger blocks (a big texture being
+  // read) are still mapped and given back. mallopt answers 1 when it takes a setting.
+  constexpr int kHeapBlocks = 4 << 20, kKeptTop = 16 << 20;
   return mallopt(M_MMAP_THRESHOLD, kHeapBlocks) == 1 && mallopt(M_TRIM_THRESHOLD, kKeptTop) == 1;
 #else
   return false;

@@ -82,7 +82,8 @@ add_executable(fb76_thread_tests
   emu/parallel_render_test.cpp
   emu/run_control_test.cpp
   emu/viewer/orbit_render_test.cpp
-  framebuffer/memory_test.cpp)
+  framebuffer/memory_test.cpp
+  renderer/ordered_work_test.cpp)
 target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_view fb76_warnings GTest::gtest_main)
 target_compile_definitions(fb76_thread_tests PRIVATE FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,95 @@
+// Work made on several threads and used in order on the calling one (renderer/ordered_work.hpp):
+// every work used once, in order, on the caller, with what was made for it; never more than
+// 4 x threads made ahead of the one in use; what make throws thrown where that work is reached.
+#include "renderer/ordered_work.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace fb76 {
+namespace {
+
+struct Square {
+  std::size_t of = 0, value = 0;
+  void reset() { of = value = 0; }
+};
+
+TEST(OrderedWork, EachWorkIsUsedOnceInOrderOnTheCallerWithWhatWasMadeForIt) {
+  for (unsigned threads : {1u, 2u, 3u, 8u})
+    for (std::size_t count : {0u, 1u, 2u, 7u, 100u}) {
+      std::vector<std::unique_ptr<Square>> spare;
+      std::vector<std::size_t> used;
+      std::atomic<std::size_t> made{0};
+      std::size_t most_ahead = 0;
+      const std::thread::id caller = std::this_thread::get_id();
+      make_in_parallel_use_in_order<Square>(
+          count, threads,
+          [&](std::size_t i, Square& w) {
+            w.of = i, w.value = i * i;
+            ++made;
+          },
+          [&](std::size_t i, std::unique_ptr<Square>& w, const auto&) {
+            EXPECT_EQ(std::this_thread::get_id(), caller);
+            EXPECT_EQ(w->of, i);
+            EXPECT_EQ(w->value, i * i);
+            most_ahead = std::max(most_ahead, made.load() - used.size());
+            used.push_back(i);
+          },
+          spare);
+      ASSERT_EQ(used.size(), count) << threads << " threads";
+      for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(used[i], i);
+      EXPECT_LE(most_ahead, 4 * threads + 1) << threads << " threads, " << count << " works";
+      EXPECT_LE(spare.size(), 4 * threads + 2) << "the works are handed back and made again";
+    }
+}
+
+// The helpers slow, the caller quick: while it waits for work i the caller makes only works
+// i .. i + threads - 1, never one further ahead that would keep it from using work i once made.
+TEST(OrderedWork, TheCallerMakesNoWorkAsFarAheadAsTheThreads) {
+  for (unsigned threads : {2u, 3u}) {
+    std::vector<std::unique_ptr<Square>> spare;
+    std::size_t used = 0;  // the caller's own count
+    std::size_t farthest = 0, by_caller = 0;
+    const std::thread::id caller = std::this_thread::get_id();
+    make_in_parallel_use_in_order<Square>(
+        60, threads,
+        [&](std::size_t i, Square& w) {
+          w.of = i;
+          if (std::this_thread::get_id() != caller) {
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+            return;
+          }
+          ++by_caller;
+          farthest = std::max(farthest, i - used);
+        },
+        [&](std::size_t, std::unique_ptr<Square>&, const auto&) { ++used; }, spare);
+    EXPECT_GT(by_caller, 0u) << threads << " threads";
+    EXPECT_LT(farthest, threads) << threads << " threads";
+  }
+}
+
+TEST(OrderedWork, WhatMakeThrowsIsThrownWhereTheCallerReachesThatWork) {
+  for (unsigned threads : {1u, 2u, 4u}) {
+    std::vector<std::unique_ptr<Square>> spare;
+    std::vector<std::size_t> used;
+    EXPECT_THROW(make_in_parallel_use_in_order<Square>(
+                     30, threads,
+                     [](std::size_t i, Square& w) {
+                       if (i == 12) throw std::runtime_error("work 12");
+                       w.of = i;
+                     },
+                     [&](std::size_t i, std::unique_ptr<Square>&, const auto&) { used.push_back(i); }, spare),
+                 std::runtime_error);
+    ASSERT_EQ(used.size(), 12u) << threads << " threads: the works before it are used";
+  }
+}
+
+}  // namespace
+}  // namespace fb76

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "renderer/int_floor.hpp"
 #include "renderer/lanes.hpp"
+#include "renderer/texture_rows.hpp"
 
 namespace fb76 {
 
@@ -60,9 +62,9 @@ struct TexelMap {
   Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
 };
 
-// The weighted sum and the sum of weights in two pairs of lanes, each adding every fourth point
-// (of a row of the lattice, or of the reconstruction's points), added together once, at the end,
-// in a fixed order: the same numbers on every machine and thread.
+// The reconstruction's weighted sum and sum of weights in two pairs of lanes, each adding every
+// other row's points, added together once, at the end, in a fixed order: the same numbers on
+// every machine and thread.
 struct Sums {
   lanes::Lanes sum[2]{}, weights[2]{};
   lanes::Mask weighted{};
@@ -171,54 +173,6 @@ class ColumnsUnderKernel {
   Band x_, y_;
 };
 
-// The columns a row's lattice points read, first, first + stride, ...: wrapped or clamped as
-// the texture says, walked without a division each (step: the stride modulo the width).
-class ColumnWalk {
- public:
-  ColumnWalk(const Texture& t, int first, int stride, int step)
-      : width_(t.width()), clamp_(t.wrap_s() == WrapMode::clamp), i_(first), stride_(stride),
-        column_(t.column(first)), step_(step) {}
-  int next() {
-    const int c = clamp_ ? std::clamp(i_, 0, width_ - 1) : column_;
-    i_ += stride_;
-    column_ += step_;
-    if (column_ >= width_) column_ -= width_;
-    return c;
-  }
-
- private:
-  int width_;
-  bool clamp_;
-  int i_, stride_, column_, step_;
-};
-
-// Lattice points first, first + stride, ... <= last of one row, four at a time without
-// branches; texel(i) reads point i's texel, called once for each point in order. A zero weight
-// adds nothing to either sum (texels are finite), so the points outside the kernel need no test.
-template <class TexelOf>
-void add_row(TexelOf texel, int first, int last, int stride, Real cs, Real dt, const ScreenMap& s, const Kernel& k,
-             Sums& sums) {
-  static_assert(lanes::kLanes == 2);
-  const Real x_dt = s.i01 * dt, y_dt = s.i11 * dt;
-  // Points i and i + stride, the second only if both.
-  // The columns of the pair, as doubles (exact), stepped along rather than converted each time.
-  lanes::Lanes columns = {Real(first), Real(first + stride)};
-  const Real pair_step = 2 * Real(stride);
-  const auto add_pair = [&](int which, int i, bool both) {
-    const lanes::Lanes ds = columns + Real(0.5) - cs;
-    columns += pair_step;
-    const lanes::Lanes x = s.i00 * ds + x_dt, y = s.i10 * ds + y_dt;
-    const Real v0 = texel(i), v1 = both ? texel(i + stride) : 0;
-    sums.add(which, k.weights(x, y) * lanes::Lanes{1, both ? Real(1) : Real(0)}, lanes::Lanes{v0, v1});
-  };
-  int i = first;
-  for (; last - i >= 3 * stride; i += 4 * stride) {
-    add_pair(0, i, true);
-    add_pair(1, i + 2 * stride, true);
-  }
-  for (; i <= last; i += 2 * stride) add_pair(0, i, last - i >= stride);
-}
-
 // The texels whose centres fall under the kernel mapped into the texture, each weighted by the
 // kernel at its centre's preimage on screen.
 Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
@@ -240,27 +194,24 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   if (stride > 1) ++stats.strided;
   const ScreenMap screen{i00, i01, i10, i11};
   const ColumnsUnderKernel under_kernel(m.cs, screen, k.radius);
-  const int step = stride % t.width();
-  Sums sums;
+  const TextureRowsIn in{m.cs,     i00,      i01,      i10, i11, k.radius, k.pyramid, stride, t.width(),
+                         t.wrap_s() == WrapMode::clamp, stride % t.width()};
+  // The rows' lattice points where the weight may be positive (the others add nothing), summed
+  // in lanes (renderer/texture_rows.hpp). At most kMaxTaps rows.
+  thread_local std::vector<TextureRow> rows;
+  rows.clear();
   const std::uint64_t taps = lattice(stride);
   for (int j = j0; j <= j1; j += stride) {
     const Real dt = j + Real(0.5) - m.ct;
-    const float* row = t.row(j);
-    // Only the lattice points of the row where the weight may be positive are weighed (the
-    // others add nothing), in the same order: the same sum.
     const ColumnRange columns = under_kernel.of_row(dt);
     const int first = std::max(i0, columns.first), last = std::min(i1, columns.last);
     const int start = i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
-    if (start > last) continue;
-    if (start >= 0 && last < t.width()) {
-      add_row([row](int i) { return row[i]; }, start, last, stride, m.cs, dt, screen, k, sums);
-    } else {
-      ColumnWalk walk(t, start, stride, step);
-      add_row([&walk, row](int) { return row[walk.next()]; }, start, last, stride, m.cs, dt, screen, k, sums);
-    }
+    if (start <= last) rows.push_back({t.row(j), dt, start, last, start < 0 || last >= t.width()});
   }
+  TextureSums sums;
+  add_texture_rows(in, rows.data(), static_cast<int>(rows.size()), sums);
   const Real sum = sums.total(), weights = sums.total_weight();
-  const std::uint64_t weighted = lanes::total(sums.weighted);
+  const std::uint64_t weighted = sums.weighted;
   stats.weighted += weighted;
   stats.ops += taps * (kLatticeTexelOps + ops::compares(k.pyramid ? 1 : 0)) + weighted * kWeightedOps + kNormalizeOps;
   stats.taps += taps;

@@ -1,0 +1,52 @@
+// The texture filter's sums over a footprint's rows (renderer/texture_filter.cpp) in SIMD
+// lanes: each lattice point's weight, the kernel at its preimage on screen, and the weighted sum
+// and the sum of weights, kept in four accumulators (point k of each four in accumulator k; a
+// row's last one to three points in accumulators 0 and 1, a pair at a time). Every lane takes
+// the same IEEE operations whatever the width, and the accumulators are the same four, so the
+// sums are bit for bit the same on every machine.
+//
+// Compiled twice from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is (see there):
+// two lanes for any x86-64, four with AVX2 (and no FMA) where the processor has it. Only plain
+// data crosses this interface.
+#pragma once
+
+#include <cstdint>
+
+namespace fb76 {
+
+// What is the same for all rows of one footprint.
+struct TextureRowsIn {
+  double cs;                    // the footprint's centre in texel columns
+  double i00, i01, i10, i11;    // screen offsets (x, y) per texel offset (ds, dt)
+  double radius;                // the kernel's, in pixels
+  bool pyramid;                 // 1 - max(|x|, |y|); else the box max(|x|, |y|) <= radius
+  int stride;                   // between lattice points
+  int width;                    // the texture's, in texels
+  bool clamp;                   // its columns clamp rather than repeat
+  int step;                     // stride modulo the width
+};
+
+// One row's lattice points first, first + stride, ... <= last (first <= last).
+struct TextureRow {
+  const float* texels;  // the row's
+  double dt;            // its centre's offset from the footprint's, in texels
+  int first, last;
+  bool walked;          // some point lies beyond the texture's edges: its column is wrapped or clamped
+};
+
+struct TextureSums {
+  double sum[4] = {}, weights[4] = {};
+  std::uint64_t weighted = 0;  // points whose weight is not zero
+  double total() const { return (sum[0] + sum[1]) + (sum[2] + sum[3]); }
+  double total_weight() const { return (weights[0] + weights[1]) + (weights[2] + weights[3]); }
+};
+
+// Adds rows[0 .. n) to `sums`, with the widest build the processor can run.
+void add_texture_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
+
+// Each build by itself, for the tests (the four lanes only where texture_rows_avx2_available()).
+void add_texture_rows_2(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
+void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
+bool texture_rows_avx2_available();
+
+}  // namespace fb76

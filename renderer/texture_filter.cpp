@@ -194,8 +194,9 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   if (stride > 1) ++stats.strided;
   const ScreenMap screen{i00, i01, i10, i11};
   const ColumnsUnderKernel under_kernel(m.cs, screen, k.radius);
-  const TextureRowsIn in{m.cs,     i00,      i01,      i10, i11, k.radius, k.pyramid, stride, t.width(),
-                         t.wrap_s() == WrapMode::clamp, stride % t.width()};
+  const TextureRowsIn in{.cs = m.cs, .i00 = i00, .i01 = i01, .i10 = i10, .i11 = i11, .radius = k.radius,
+                         .pyramid = k.pyramid, .stride = stride, .width = t.width(),
+                         .clamp = t.wrap_s() == WrapMode::clamp, .step = stride % t.width()};
   // The rows' lattice points where the weight may be positive (the others add nothing), summed
   // in lanes (renderer/texture_rows.hpp). At most kMaxTaps rows.
   thread_local std::vector<TextureRow> rows;

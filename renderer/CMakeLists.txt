@@ -4,6 +4,7 @@
 add_library(fb76_renderer
   anamorph.cpp
   arithmetic.cpp
+  avx2_lanes.cpp
   band_renderer.cpp
   fragment_shader.cpp
   bezier_patch.cpp

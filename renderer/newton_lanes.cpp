@@ -5,6 +5,7 @@
 // with each other.
 #include "renderer/newton_lanes.hpp"
 
+#include "renderer/avx2_lanes.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {
@@ -225,38 +226,22 @@ void FB76_AT_WIDTH(bilinear_starts)(const BilinearStartsIn& in, BilinearStartsOu
 
 #if FB76_LANE_WIDTH == 2
 // The baseline build also chooses between the two.
-bool newton_lanes_avx2_available() {
-#ifdef FB76_HAVE_AVX2_LANES
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
 #ifndef FB76_HAVE_AVX2_LANES
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out) { bilinear_starts_2(in, out); }
 #endif
 
-namespace {
-// Asked once.
-bool four_lanes() {
-  static const bool available = newton_lanes_avx2_available();
-  return available;
-}
-}  // namespace
-
 void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out) {
-  four_lanes() ? bilinear_starts_4(in, out) : bilinear_starts_2(in, out);
+  avx2_lanes_available() ? bilinear_starts_4(in, out) : bilinear_starts_2(in, out);
 }
 
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
-  four_lanes() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+  avx2_lanes_available() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
 }
 
 void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out) {
-  four_lanes() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+  avx2_lanes_available() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
 }
 #endif
 

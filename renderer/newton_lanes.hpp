@@ -77,11 +77,10 @@ void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out);
 void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out);
 
 // Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
-// newton_lanes_avx2_available()).
+// avx2_lanes_available(), renderer/avx2_lanes.hpp).
 void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_2(const NewtonLeavesIn& in, NewtonLanesOut& out);
 void bilinear_starts_2(const BilinearStartsIn& in, BilinearStartsOut& out);
-bool newton_lanes_avx2_available();
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out);
 void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out);

@@ -2,6 +2,7 @@
 // AVX2; renderer/CMakeLists.txt). tests/renderer/texture_rows_test.cpp compares the widths.
 #include "renderer/texture_rows.hpp"
 
+#include "renderer/avx2_lanes.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {
@@ -117,14 +118,6 @@ void FB76_ROWS_AT_WIDTH(FB76_LANE_WIDTH)(const TextureRowsIn& in, const TextureR
 }
 
 #if FB76_LANE_WIDTH == 2
-bool texture_rows_avx2_available() {
-#ifdef FB76_HAVE_AVX2_LANES
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
 #ifndef FB76_HAVE_AVX2_LANES
 void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums) {
   add_texture_rows_2(in, rows, n, sums);
@@ -132,8 +125,7 @@ void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, 
 #endif
 
 void add_texture_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums) {
-  static const bool four = texture_rows_avx2_available();
-  four ? add_texture_rows_4(in, rows, n, sums) : add_texture_rows_2(in, rows, n, sums);
+  avx2_lanes_available() ? add_texture_rows_4(in, rows, n, sums) : add_texture_rows_2(in, rows, n, sums);
 }
 #endif
 

@@ -44,9 +44,9 @@ struct TextureSums {
 // Adds rows[0 .. n) to `sums`, with the widest build the processor can run.
 void add_texture_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
 
-// Each build by itself, for the tests (the four lanes only where texture_rows_avx2_available()).
+// Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
+// renderer/avx2_lanes.hpp).
 void add_texture_rows_2(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
 void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
-bool texture_rows_avx2_available();
 
 }  // namespace fb76

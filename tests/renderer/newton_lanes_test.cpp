@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "renderer/avx2_lanes.hpp"
 #include "renderer/newton_lanes.hpp"
 
 namespace fb76 {
@@ -171,13 +172,13 @@ TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnTwoLanes) {
 }
 
 TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnFourLanes) {
-  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
+  if (!avx2_lanes_available()) GTEST_SKIP() << "no AVX2 here";
   check_width(static_cast<PieceSolve>(newton_in_lanes_4), pieces);
   check_width(static_cast<LeafSolve>(newton_in_lanes_4), leaves);
 }
 
 TEST(NewtonLanes, TheWidthsGiveTheSameNumbers) {
-  if (!newton_lanes_avx2_available()) GTEST_SKIP() << "no AVX2 here";
+  if (!avx2_lanes_available()) GTEST_SKIP() << "no AVX2 here";
   check_widths_agree(pieces);
   check_widths_agree(leaves);
 }

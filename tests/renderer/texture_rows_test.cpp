@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "renderer/avx2_lanes.hpp"
+
 namespace fb76 {
 namespace {
 
@@ -61,7 +63,7 @@ bool same_bits(const TextureSums& a, const TextureSums& b) {
 }
 
 TEST(TextureRows, BothWidthsGiveTheSameSumsBitForBit) {
-  if (!texture_rows_avx2_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
+  if (!avx2_lanes_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
   const std::vector<float> texels = random_texels();
   int walked = 0;
   for (const Case& c : cases(texels, 3)) {

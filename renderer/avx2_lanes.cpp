@@ -1,0 +1,14 @@
+#include "renderer/avx2_lanes.hpp"
+
+namespace fb76 {
+
+bool avx2_lanes_available() {
+#ifdef FB76_HAVE_AVX2_LANES
+  static const bool available = __builtin_cpu_supports("avx2");
+  return available;
+#else
+  return false;
+#endif
+}
+
+}  // namespace fb76

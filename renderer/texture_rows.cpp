@@ -69,7 +69,8 @@ template <class TexelOf>
 }
 
 template <class TexelOf>
-[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, TexelOf texel, Accumulators& acc) {
+[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, TexelOf texel,
+                                           Accumulators& acc) {
   const Lanes x_dt = splat(in.i01 * row.dt), y_dt = splat(in.i11 * row.dt);
   Lanes step{};  // the lanes' columns from the first (exact, as doubles)
   for (int k = 0; k < kLanes; ++k) step[k] = double(k) * in.stride;
@@ -90,7 +91,10 @@ template <class TexelOf>
 void add_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums) {
   Accumulators acc;
   for (int v = 0; v < kVectors; ++v)
-    for (int k = 0; k < kLanes; ++k) acc.sum[v][k] = sums.sum[v * kLanes + k], acc.weights[v][k] = sums.weights[v * kLanes + k];
+    for (int k = 0; k < kLanes; ++k) {
+      acc.sum[v][k] = sums.sum[v * kLanes + k];
+      acc.weights[v][k] = sums.weights[v * kLanes + k];
+    }
   for (int r = 0; r < n; ++r) {
     const TextureRow& row = rows[r];
     if (row.walked) {
@@ -103,7 +107,10 @@ void add_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSum
     }
   }
   for (int v = 0; v < kVectors; ++v)
-    for (int k = 0; k < kLanes; ++k) sums.sum[v * kLanes + k] = acc.sum[v][k], sums.weights[v * kLanes + k] = acc.weights[v][k];
+    for (int k = 0; k < kLanes; ++k) {
+      sums.sum[v * kLanes + k] = acc.sum[v][k];
+      sums.weights[v * kLanes + k] = acc.weights[v][k];
+    }
   sums.weighted += total(acc.weighted);
 }
 

@@ -149,7 +149,9 @@ Real definition_sum(const std::vector<float>& texels, WrapMode wrap, const Footp
   const Real j00 = f.du_dxy.x * 256, j01 = f.du_dxy.y * 256, j10 = f.dv_dxy.x * 256, j11 = f.dv_dxy.y * 256;
   const Real det = j00 * j11 - j01 * j10;
   const int reach = static_cast<int>(std::abs(j00) + std::abs(j01) + std::abs(j10) + std::abs(j11)) + 2;
-  const auto index = [wrap](int i) { return wrap == WrapMode::clamp ? std::clamp(i, 0, 255) : ((i % 256) + 256) % 256; };
+  const auto index = [wrap](int i) {
+    return wrap == WrapMode::clamp ? std::clamp(i, 0, 255) : ((i % 256) + 256) % 256;
+  };
   double sum = 0, weights = 0;
   for (int j = static_cast<int>(ct) - reach; j <= static_cast<int>(ct) + reach; ++j)
     for (int i = static_cast<int>(cs) - reach; i <= static_cast<int>(cs) + reach; ++i) {

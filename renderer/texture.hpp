@@ -36,15 +36,9 @@ class Texture {
   int column(int i) const { return i >= 0 && i < width_ ? i : wrapped(i, width_, wrap_s_); }
   // Bilinear reconstruction at texel-space position (s, t) = (u W, v H).
   Real bilinear(Real s, Real t) const;
-  // The same numbers where no texel it reads wraps or is clamped: for (s, t) in
-  // [1/2, W - 1/2) x [1/2, H - 1/2), which inside() tells of a whole box.
-  Real bilinear_inside(Real s, Real t) const {
-    const Real x = s - Real(0.5), y = t - Real(0.5);
-    const int i = static_cast<int>(x), j = static_cast<int>(y);  // x, y >= 0: their floors
-    const Real ax = x - i, ay = y - j;
-    const float* row0 = texels_.data() + static_cast<std::size_t>(j) * width_;
-    return blend(row0, row0 + width_, i, i + 1, ax, ay);
-  }
+  // Whether a reconstruction anywhere in [s0, s1] x [t0, t1] reads only texels that neither
+  // wrap nor are clamped: (s, t) in [1/2, W - 1/2) x [1/2, H - 1/2). The texture filter then
+  // reads them in place (renderer/texture_filter.cpp).
   bool inside(Real s0, Real s1, Real t0, Real t1) const {
     return s0 >= Real(0.5) && s1 < width_ - Real(0.5) && t0 >= Real(0.5) && t1 < height_ - Real(0.5);
   }

@@ -78,7 +78,7 @@ struct Sums {
 };
 
 // Two points (s, t) of the bilinear reconstruction at once, where no texel they read wraps or
-// is clamped: Texture::bilinear_inside lane by lane.
+// is clamped (Texture::inside): Texture::bilinear's numbers, read in place.
 lanes::Lanes bilinear_inside(const Texture& t, lanes::Lanes s, lanes::Lanes tt) {
   static_assert(lanes::kLanes == 2);
   const lanes::Lanes x = s - Real(0.5), y = tt - Real(0.5);

@@ -242,21 +242,33 @@ TEST(TextureFilter, WrapModes) {
   EXPECT_NEAR(clamp.bilinear(0.0, 0.5), 1.0, 1e-12);
 }
 
-// The magnified footprints' fast path reads texels without wrapping where none wraps: the same
-// numbers as the general reconstruction, and only there.
-TEST(TextureFilter, BilinearInsideIsBilinearWhereNothingWraps) {
-  constexpr int kW = 7, kH = 5;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> texel(0, 1);
-  std::vector<float> t(kW * kH);
-  for (float& v : t) v = texel(rng);
-  const Texture repeat(kW, kH, t, WrapMode::repeat);
-  std::uniform_real_distribution<Real> s(0.5, kW - 0.5), tt(0.5, kH - 0.5);
-  for (int k = 0; k < 1000; ++k) {
-    const Real a = s(rng), b = tt(rng);
-    ASSERT_TRUE(repeat.inside(a, a, b, b));
-    EXPECT_EQ(repeat.bilinear_inside(a, b), repeat.bilinear(a, b)) << a << ", " << b;
+// The magnified footprints' fast path reads texels in place where none wraps or is clamped:
+// the same numbers as the general reconstruction, which wraps. A footprint a whole texture
+// away reads every texel wrapped; with centres and derivatives of a few binary digits every
+// sample point lands a whole texture away exactly, so the two must agree bit for bit.
+TEST(TextureFilter, MagnifiedInPlaceIsTheWrappedReconstruction) {
+  const Texture t = random_texture(13, WrapMode::repeat);
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int> sixteenths(8 * 16, 248 * 16), eighths(-6, 6);
+  FilterStats stats;
+  for (int k = 0; k < 500; ++k) {
+    Footprint f;
+    f.uv = Vec2(sixteenths(rng), sixteenths(rng)) / Real(256 * 16);
+    f.du_dxy = Vec2(eighths(rng), eighths(rng)) / Real(8 * 256);  // under a texel a pixel
+    f.dv_dxy = Vec2(eighths(rng), eighths(rng)) / Real(8 * 256);
+    if (f.du_dxy.x * f.dv_dxy.y - f.du_dxy.y * f.dv_dxy.x == 0) f.du_dxy.x = f.dv_dxy.y = Real(1) / 256;
+    Footprint away = f;
+    away.uv += Vec2(1, 1);
+    ASSERT_EQ(filter_texture(t, f, FilterKind::pyramid, stats), filter_texture(t, away, FilterKind::pyramid, stats))
+        << "footprint " << k;
   }
+  EXPECT_EQ(stats.magnified, 1000u);
+}
+
+// Which boxes are inside: the reconstruction at their edges reads no wrapped or clamped texel.
+TEST(TextureFilter, InsideIsWhereNoTexelWraps) {
+  constexpr int kW = 7, kH = 5;
+  const Texture repeat(kW, kH, std::vector<float>(kW * kH, 0.5f), WrapMode::repeat);
   EXPECT_TRUE(repeat.inside(0.5, kW - 0.5000001, 0.5, kH - 0.5000001));
   EXPECT_FALSE(repeat.inside(0.4999999, 1, 1, 1));      // would read column -1, wrapped
   EXPECT_FALSE(repeat.inside(1, kW - 0.5, 1, 1));       // would read column W

@@ -542,8 +542,10 @@ class Subdivider {
   // one below it, one level deeper, so at most 2 * kMaxLevel + 1 entries are ever in use; the
   // pieces are split in place there and never copied. At the work bound, what is left on the
   // stack is dropped: each entry stands for a piece not looked at.
-  void run(const ScreenPatch& patch, std::uint64_t max_visits) {
-    stack_[0] = Piece{patch, 0, 0, 1, 1, 0, 0};
+  void run(const ScreenPatch& patch, std::uint64_t max_visits) { run(Piece{patch, 0, 0, 1, 1, 0, 0}, max_visits); }
+
+  void run(const Piece& from, std::uint64_t max_visits) {
+    stack_[0] = from;
     top_ = 1;
     for (std::uint64_t visits = 0; top_ > 0; ++visits) {
       if (visits == max_visits) {
@@ -553,6 +555,35 @@ class Subdivider {
       if (!visit(stack_[top_ - 1])) --top_;
     }
     flush_leaves();
+  }
+
+  // The parts at the top of the tree of splits (split_into_parts), in the order run() visits
+  // them. A piece above `levels` is visited on a subdivider of its own whose fragments go
+  // nowhere: if it splits, its visit is counted here and its halves go on; if not, its visit is
+  // left to the part's own run, and what it counted and made is dropped.
+  std::vector<Piece> parts(const ScreenPatch& patch, int levels) {
+    std::vector<Piece> pending{Piece{patch, 0, 0, 1, 1, 0, 0}}, out;
+    const FragmentSink none = [](const Fragment&) {};
+    SubdivisionCounts tried;
+    Subdivider trial(window_, clip_, tried, none, nullptr, scan_);
+    while (!pending.empty()) {
+      Piece& piece = pending.back();
+      if (piece.level_u + piece.level_v < levels) {
+        tried = {};
+        trial.stack_[0] = piece;
+        trial.top_ = 1;
+        if (trial.visit(trial.stack_[0])) {  // the first half in place, the second (visited next) on top
+          counts_ += tried;
+          piece = trial.stack_[0];
+          pending.push_back(trial.stack_[1]);
+          continue;
+        }
+        trial.drop_leaves();
+      }
+      out.push_back(piece);
+      pending.pop_back();
+    }
+    return out;
   }
 
  private:
@@ -727,6 +758,7 @@ class Subdivider {
     });
   }
   void flush_leaves() {}
+  void drop_leaves() {}
 #else
   // In double, kNewtonBatch starts at a time in SIMD lanes (renderer/newton_lanes.hpp), each lane
   // on a copy of its leaf's net; the centres are taken up in the order they came, so the
@@ -762,6 +794,9 @@ class Subdivider {
     }
     in.n = 0, waiting_n_ = 0;
   }
+
+  // The leaves waiting for the lanes, dropped unsolved (a trial visit's, parts()).
+  void drop_leaves() { leaf_lanes_.n = 0, waiting_n_ = 0; }
 
   // The eye depth at st of lane e's net: the Bernstein sums of its third coordinate, in point_of's order.
   Real depth_in_lane(int e, Vec2 st) const {
@@ -1031,6 +1066,23 @@ void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthC
                SubdivisionCounts& counts, const FragmentSink& emit) {
   subdivide(patch, window, clip, ::fb76::default_visits(window), counts, emit, SubdivisionEnd::pixel);
 }
+
+#ifndef FB76_ARITH
+std::vector<SubdivisionPart> split_into_parts(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+                                              int levels, SubdivisionCounts& counts, SubdivisionEnd end) {
+  const FragmentSink none;
+  std::vector<SubdivisionPart> parts;
+  for (const Piece& p : Subdivider(window, clip, counts, none, nullptr, end == SubdivisionEnd::scan).parts(patch, levels))
+    parts.push_back(SubdivisionPart{p.net, p.u0, p.v0, p.du, p.dv, p.level_u, p.level_v});
+  return parts;
+}
+
+void subdivide_part(const SubdivisionPart& part, const PixelWindow& window, const DepthClip& clip,
+                    std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit, SubdivisionEnd end) {
+  const Piece piece{part.net, part.u0, part.v0, part.du, part.dv, part.level_u, part.level_v};
+  Subdivider(window, clip, counts, emit, nullptr, end == SubdivisionEnd::scan).run(piece, max_visits);
+}
+#endif
 
 void subdivide_into_leaves(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                            std::uint64_t max_visits, SubdivisionCounts& counts, const LeafSink& emit) {

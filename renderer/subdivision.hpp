@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "renderer/float_ops.hpp"
 #include "renderer/real.hpp"
@@ -94,6 +95,25 @@ void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthC
 void subdivide(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
                std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit,
                SubdivisionEnd end = SubdivisionEnd::pixel);
+
+// One patch's subdivision shared among host threads (renderer/band_renderer.cpp): a piece at the
+// top of the patch's tree of splits, with its net and its square of the patch's parameters.
+struct SubdivisionPart {
+  ScreenPatch net;
+  Real u0, v0, du, dv;
+  int level_u, level_v;  // the splits that made it along u and along v
+};
+
+// The pieces the subdivision reaches `levels` splits down, or where it stops splitting sooner
+// (a piece culled, taken as a leaf or scanned is a part of its own), in the order it visits them;
+// the visits of the pieces split on the way are counted in `counts`. Subdividing each part in
+// turn (subdivide_part) then makes what subdivide() makes of the patch: the same fragments in
+// the same order, and the same counts, as long as no part reaches its bound (each is given the
+// patch's whole allowance, so the parts' visits and those counted here must be compared with it).
+std::vector<SubdivisionPart> split_into_parts(const ScreenPatch& patch, const PixelWindow& window, const DepthClip& clip,
+                                              int levels, SubdivisionCounts& counts, SubdivisionEnd end);
+void subdivide_part(const SubdivisionPart& part, const PixelWindow& window, const DepthClip& clip,
+                    std::uint64_t max_visits, SubdivisionCounts& counts, const FragmentSink& emit, SubdivisionEnd end);
 
 // A leaf as Catmull's 1974 texture averaging used it: a patch fragment about a pixel in size,
 // sampled at its middle, weighted by the area it covers.

@@ -52,6 +52,7 @@ add_executable(fb76_tests
   renderer/scene_reader_test.cpp
   renderer/scene_tree_test.cpp
   renderer/shading_in_test.cpp
+  renderer/subdivision_parts_test.cpp
   renderer/subdivision_test.cpp
   renderer/texture_aliasing_test.cpp
   renderer/texture_filter_test.cpp

@@ -62,18 +62,27 @@ JobResult run_job(const Scene& scene, const BandLayout& layout, Memory& memory, 
   FrameBufferDevice& device = machine.device();
   if (hooks.started) hooks.started(LiveJob{&job.stats, &device});
 
-  for (int band = 0; band < layout.band_count(); ++band) {
-    if (hooks.before_band) hooks.before_band(band);
-    device.set_use(BusUse::clear);
-    clear_band(machine, job.stats);
-    device.set_use(BusUse::render);
+  const BandSteps steps{[&](int band) {
+                          if (hooks.before_band) hooks.before_band(band);
+                          device.set_use(BusUse::clear);
+                          clear_band(machine, job.stats);
+                          device.set_use(BusUse::render);
+                        },
+                        [&](int band) {
+                          if (hooks.after_band) hooks.after_band(band, memory);
+                          device.set_use(BusUse::spool);
+                          spool_band(layout, band, machine, job.film, job.stats);
+                          ++job.stats.bands;
+                        }};
+  if (descent) {
     // A scene tree's descent draws each patch as it reaches it, on this thread alone.
-    if (descent) descent->render_band(layout, band, machine.driver(), job.stats, hooks.render);
-    else render_band(*flat, layout, band, machine.driver(), job.stats, hooks.render, threads);
-    if (hooks.after_band) hooks.after_band(band, memory);
-    device.set_use(BusUse::spool);
-    spool_band(layout, band, machine, job.film, job.stats);
-    ++job.stats.bands;
+    for (int band = 0; band < layout.band_count(); ++band) {
+      steps.before(band);
+      descent->render_band(layout, band, machine.driver(), job.stats, hooks.render);
+      steps.after(band);
+    }
+  } else {
+    render_bands(*flat, layout, machine.driver(), job.stats, hooks.render, threads, steps);
   }
   device.set_use(BusUse::display_load);
   load_display(job.film, machine, job.stats);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -232,7 +233,6 @@ void BandPatches::draw(std::size_t index, const ScreenPatchEntry& patch) {
 
 // What subdividing one patch in one band made, kept to be stored in patch order.
 struct BandPatches::Work {
-  bool culled = false;
   std::uint64_t max_visits = 0;
   SubdivisionCounts counts;
   Fp11Errors errors;
@@ -241,7 +241,7 @@ struct BandPatches::Work {
 
   // Ready to be made again (renderer/ordered_work.hpp), keeping the lists' room.
   void reset() {
-    culled = false, max_visits = 0, counts = {}, errors = {};
+    max_visits = 0, counts = {}, errors = {};
     fragments.clear(), leaves.clear();
   }
 
@@ -258,6 +258,46 @@ void BandPatches::record(const ScreenPatchEntry& patch, Work& work) const {
             [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
 }
 
+void BandPatches::record(const SubdivisionPart& part, Work& work) const {
+  subdivide_part(part, window_, clip_, work.max_visits, work.counts,
+                 [&work](const Fragment& f) { work.fragments.push_back(f); }, scene_.scene.subdivision);
+}
+
+namespace {
+
+// A patch is shared out in parts (BandStream) when its screen box covers more than kPartPixels
+// of the band: about one part for each kPartPixels, at most 2^kMaxPartLevels.
+constexpr Real kPartPixels = 4096;
+constexpr int kMaxPartLevels = 6;
+
+// How many splits down a patch's parts lie: none when a control point is behind the eye.
+int part_levels(const ScreenPatch& net, const PixelWindow& window) {
+  Real x0 = std::numeric_limits<Real>::max(), x1 = std::numeric_limits<Real>::lowest(), y0 = x0, y1 = x1;
+  for (const Vec4& q : net.p) {
+    if (!(q.w > 0)) return 0;
+    x0 = std::min(x0, q.x / q.w), x1 = std::max(x1, q.x / q.w);
+    y0 = std::min(y0, q.y / q.w), y1 = std::max(y1, q.y / q.w);
+  }
+  const auto covered = [](Real lo, Real hi, int begin, int end) {
+    return std::max(Real(0), std::min(hi, Real(end)) - std::max(lo, Real(begin)));
+  };
+  const Real area = covered(x0, x1, window.x_begin, window.x_end) * covered(y0, y1, window.y_begin, window.y_end);
+  int levels = 0;
+  while (levels < kMaxPartLevels && area > kPartPixels * Real(1 << levels)) ++levels;
+  return levels;
+}
+
+}  // namespace
+
+void BandPatches::share(const ScreenPatchEntry& patch, std::vector<SubdivisionPart>& parts,
+                        SubdivisionCounts& above) const {
+  // Catmull's leaves and the other arithmetics are made whole.
+  const SurfaceTexture* texture = patch.object->texture.get();
+  if (scene_.scene.arith != Arithmetic::double_precision || (texture && texture->filter() == FilterKind::catmull)) return;
+  const int levels = part_levels(patch.screen, window_);
+  if (levels > 0) parts = split_into_parts(patch.screen, window_, clip_, levels, above, scene_.scene.subdivision);
+}
+
 // A band's patches subdivided and their fragments shaded on several threads, ahead of the stores
 // (draw_all). Each fragment's depth test is forecast on a copy of the depth plane in host memory,
 // applying the patches' fragments and leaves in scene order as the stores will, so that only
@@ -272,9 +312,17 @@ struct BandPatches::Ahead {
   // works' buffers are handed back and made again before they grow large.
   static constexpr std::size_t kRound = 8192;
 
+  // A patch's works: the whole patch, or its parts in order (BandStream), with what the
+  // subdivision counted above the parts.
   struct Patch {
     std::size_t index;
-    std::unique_ptr<Work> work;  // none when culled
+    std::vector<std::unique_ptr<Work>> works;
+    SubdivisionCounts above;
+    std::uint64_t visits() const {
+      std::uint64_t v = above.visits;
+      for (const auto& w : works) v += w->counts.visits;
+      return v;
+    }
   };
   // Of each fragment of the band, in scene order: its depth word, and the slot of its shading
   // or kNotShaded (forecast to fail its test).
@@ -357,81 +405,196 @@ void BandPatches::settle(Ahead& ahead, std::size_t chunk) {
 void BandPatches::store_ahead(Ahead& ahead) {
   std::size_t next = 0;  // in ahead.pending
   for (const Ahead::Patch& p : ahead.patches) {
-    if (!p.work) {
-      ++stats_.patches_culled;
-      continue;
-    }
     const ScreenPatchEntry& patch = scene_.patches[p.index];
-    const Work& work = *p.work;
     begin(p.index);
-    stats_.subdivision += work.counts;
-    stats_.arithmetic += work.errors;
-    stats_.visit_pool_used += pool_drawn(work.counts.visits);
-    for (const Fragment& fragment : work.fragments) {
-      const Ahead::Pending& f = ahead.pending[next++];
-      const bool ahead_of_time = f.slot != Ahead::kNotShaded;
-      const bool stored =
-          stores_->store.store(p.index, patch, fragment, f.depth, ahead_of_time ? &ahead.shaded[f.slot] : nullptr);
-      if (!ahead_of_time) continue;
-      const std::size_t chunk = f.slot / Ahead::kChunk;
-      ahead.stored[f.slot] = stored;
-      if (!stored) ahead.as_forecast[chunk] = 0;
-      if (f.slot + 1 == ahead.to_shade.size() || (f.slot + 1) % Ahead::kChunk == 0) settle(ahead, chunk);
-    }
-    for (const Leaf& leaf : work.leaves) stores_->catmull.store(patch, leaf);
+    stats_.subdivision += p.above;
+    stats_.visit_pool_used += pool_drawn(p.visits());
+    for (const auto& work : p.works) store_work(ahead, p.index, patch, *work, next);
   }
 }
 
+void BandPatches::store_work(Ahead& ahead, std::size_t index, const ScreenPatchEntry& patch, const Work& work,
+                             std::size_t& next) {
+  stats_.subdivision += work.counts;
+  stats_.arithmetic += work.errors;
+  for (const Fragment& fragment : work.fragments) {
+    const Ahead::Pending& f = ahead.pending[next++];
+    const bool ahead_of_time = f.slot != Ahead::kNotShaded;
+    const bool stored =
+        stores_->store.store(index, patch, fragment, f.depth, ahead_of_time ? &ahead.shaded[f.slot] : nullptr);
+    if (!ahead_of_time) continue;
+    const std::size_t chunk = f.slot / Ahead::kChunk;
+    ahead.stored[f.slot] = stored;
+    if (!stored) ahead.as_forecast[chunk] = 0;
+    if (f.slot + 1 == ahead.to_shade.size() || (f.slot + 1) % Ahead::kChunk == 0) settle(ahead, chunk);
+  }
+  for (const Leaf& leaf : work.leaves) stores_->catmull.store(patch, leaf);
+}
+
+// A run of bands drawn on several threads (draw_all, render_bands). The works of every patch a
+// band draws, in order of band and patch, are made ahead on the threads
+// (renderer/ordered_work.hpp) and used on this one, band after band, so the helpers go on to
+// the next band's patches while this thread stores the last of a band and spools it. A patch
+// that covers much of a band is shared out as the parts at the top of its tree of splits
+// (renderer/subdivision.hpp), so that one large patch does not keep one thread busy while the
+// others wait for it.
+struct BandStream {
+  using Work = BandPatches::Work;
+  using Ahead = BandPatches::Ahead;
+
+  // A patch a band draws (the others are culled by the band's rows), and its parts (none: made
+  // whole).
+  struct Drawn {
+    std::size_t band, patch;
+    std::vector<SubdivisionPart> parts;
+    SubdivisionCounts above;  // the visits that split the patch into its parts
+  };
+  // One work to make: a part of a drawn patch, or the whole of it.
+  struct Item {
+    std::size_t drawn, part;
+    bool last;  // of its patch
+  };
+
+  // `bands` are the picture's from the first (their numbers are the steps' arguments), or one.
+  static void draw(const std::vector<BandPatches*>& bands, unsigned threads, const BandSteps& steps) {
+    const auto& patches = bands.front()->scene_.patches;
+    RenderStats& stats = bands.front()->stats_;
+    std::vector<Drawn> drawn_list;
+    std::vector<Item> items;
+    for (std::size_t b = 0; b < bands.size(); ++b)
+      for (std::size_t p = 0; p < patches.size(); ++p) {
+        if (bands[b]->culled(patches[p])) continue;
+        Drawn d{b, p, {}, {}};
+        bands[b]->share(patches[p], d.parts, d.above);
+        const std::size_t works = std::max<std::size_t>(1, d.parts.size());
+        for (std::size_t k = 0; k < works; ++k) items.push_back({drawn_list.size(), k, k + 1 == works});
+        drawn_list.push_back(std::move(d));
+      }
+    // The works and lists keep their room on the rendering thread from band to band and picture
+    // to picture.
+    thread_local std::vector<std::unique_ptr<Work>> spare;
+    thread_local Ahead ahead;
+    const std::uint64_t pool_used = stats.visit_pool_used;
+    std::atomic<std::uint64_t> drawn{0};  // by the works made so far, of every band
+    // Each with the pool as the works made before it leave it: the stores' pool when they are
+    // made in order; keep() makes the patch again whole when its bound turns out otherwise.
+    const auto make = [&](std::size_t i, Work& work) {
+      const Drawn& d = drawn_list[items[i].drawn];
+      const BandPatches& band = *bands[d.band];
+      work.max_visits = visit_allowance(band.pool_, pool_used + drawn.load());
+      if (d.parts.empty()) band.record(patches[d.patch], work);
+      else band.record(d.parts[items[i].part], work);
+      drawn += pool_drawn(work.counts.visits);
+    };
+    std::size_t band = 0;  // the band being drawn, or the next to begin
+    bool begun = false;
+    Ahead::Patch patch;  // the works of the patch being taken up
+    const auto begin_band = [&] {
+      BandPatches& b = *bands[band];
+      if (steps.before) steps.before(static_cast<int>(band));
+      b.pool_used_ = stats.visit_pool_used;  // as the band before left it
+      ahead.reset(static_cast<std::size_t>(b.window_.x_end) * static_cast<std::size_t>(b.y1_ - b.y0_));
+      for (const ScreenPatchEntry& p : patches) stats.patches_culled += b.culled(p) ? 1 : 0;
+      begun = true;
+    };
+    const auto end_band = [&](const auto& recycle) {
+      store_kept(*bands[band], ahead, threads, recycle);
+      if (steps.after) steps.after(static_cast<int>(band));
+      ++band, begun = false;
+    };
+    // Every band before `next` ended (those that draw nothing begun and ended on the way).
+    const auto end_bands_before = [&](std::size_t next, const auto& recycle) {
+      while (band < next) {
+        if (!begun) begin_band();
+        end_band(recycle);
+      }
+    };
+    const auto use = [&](std::size_t i, std::unique_ptr<Work>& work, const auto& recycle) {
+      const Drawn& d = drawn_list[items[i].drawn];
+      end_bands_before(d.band, recycle);
+      if (!begun) begin_band();
+      patch.works.push_back(std::move(work));
+      if (!items[i].last) return;
+      patch.index = d.patch, patch.above = d.above;
+      keep(*bands[band], ahead, patch, threads, recycle);
+    };
+    make_in_parallel_use_in_order<Work>(items.size(), threads, make, use, spare);
+    end_bands_before(bands.size(), [](std::unique_ptr<Work> work) { spare.push_back(std::move(work)); });
+  }
+
+  // The patches kept so far shaded and stored, and their works handed back.
+  template <class Recycle>
+  static void store_kept(BandPatches& band, Ahead& ahead, unsigned threads, const Recycle& recycle) {
+    band.shade_ahead(ahead, threads);
+    band.store_ahead(ahead);
+    for (Ahead::Patch& p : ahead.patches)
+      for (auto& work : p.works) recycle(std::move(work));
+    ahead.next_round();
+  }
+
+  // A patch's works in its turn: made again whole if they are not what the bound the stores give
+  // it makes, its depth tests forecast, and kept to be stored with the others of its round.
+  template <class Recycle>
+  static void keep(BandPatches& band, Ahead& ahead, Ahead::Patch& patch, unsigned threads, const Recycle& recycle) {
+    const ScreenPatchEntry& entry = band.scene_.patches[patch.index];
+    const std::uint64_t allowance = band.allowance();
+    if (!made_as_with(patch, allowance)) {
+      while (patch.works.size() > 1) recycle(std::move(patch.works.back())), patch.works.pop_back();
+      patch.above = {};
+      Work& whole = *patch.works.front();
+      whole.reset();
+      whole.max_visits = allowance;
+      band.record(entry, whole);
+    }
+    band.pool_used_ += pool_drawn(patch.visits());
+    for (const auto& work : patch.works) band.forecast(ahead, entry, *work);
+    ahead.patches.push_back(std::move(patch));
+    patch = {};
+    if (ahead.pending.size() >= Ahead::kRound) store_kept(band, ahead, threads, recycle);
+  }
+
+  // The patch's works as one subdivision with `visits` allowed would make them: one work, the
+  // whole patch, made as with that bound (Work::made_as_with); parts, none of which reached its
+  // bound, whose visits with those above them are within it.
+  static bool made_as_with(const Ahead::Patch& patch, std::uint64_t visits) {
+    if (patch.works.size() == 1 && patch.above.visits == 0) return patch.works.front()->made_as_with(visits);
+    for (const auto& work : patch.works)
+      if (work->counts.bounded > 0) return false;
+    return patch.visits() <= visits;
+  }
+};
+
 void BandPatches::draw_all(unsigned threads) {
   const auto& patches = scene_.patches;
-  if (threads <= 1) {
+  if (threads <= 1 || patches.empty()) {
     for (std::size_t index = 0; index < patches.size(); ++index) draw(index, patches[index]);
     return;
   }
-  // The works and lists keep their room on the rendering thread from band to band and picture
-  // to picture.
-  thread_local std::vector<std::unique_ptr<Work>> spare;
-  thread_local Ahead ahead;
-  ahead.reset(static_cast<std::size_t>(window_.x_end) * static_cast<std::size_t>(y1_ - y0_));
-  const std::uint64_t pool_used = pool_used_;
-  std::atomic<std::uint64_t> drawn{0};  // by the patches subdivided so far
-  const auto make = [&](std::size_t index, Work& work) {
-    work.culled = culled(patches[index]);
-    if (work.culled) return;
-    work.max_visits = visit_allowance(pool_, pool_used + drawn.load());
-    record(patches[index], work);
-    drawn += pool_drawn(work.counts.visits);
-  };
-  // The patches kept so far shaded and stored, and their works handed back.
-  const auto store_kept = [&](const auto& recycle) {
-    shade_ahead(ahead, threads);
-    store_ahead(ahead);
-    for (Ahead::Patch& p : ahead.patches)
-      if (p.work) recycle(std::move(p.work));
-    ahead.next_round();
-  };
-  const auto keep = [&](std::size_t index, std::unique_ptr<Work>& work, const auto& recycle) {
-    if (work->culled) {
-      ahead.patches.push_back({index, nullptr});
-      return;
-    }
-    if (!work->made_as_with(allowance())) {
-      work->reset();
-      work->max_visits = allowance();
-      record(patches[index], *work);
-    }
-    pool_used_ += pool_drawn(work->counts.visits);
-    forecast(ahead, patches[index], *work);
-    ahead.patches.push_back({index, std::move(work)});
-    if (ahead.pending.size() >= Ahead::kRound) store_kept(recycle);
-  };
-  make_in_parallel_use_in_order<Work>(patches.size(), threads, make, keep, spare);
-  store_kept([](std::unique_ptr<Work> work) { spare.push_back(std::move(work)); });
+  BandStream::draw({this}, threads, {});
 }
 
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
                  RenderStats& stats, const RenderHooks& hooks, unsigned threads) {
   BandPatches(scene, layout, band, port, stats, hooks).draw_all(threads);
+}
+
+void render_bands(const ScreenScene& scene, const BandLayout& layout, FrameBufferPort& port, RenderStats& stats,
+                  const RenderHooks& hooks, unsigned threads, const BandSteps& steps) {
+  if (threads <= 1 || scene.patches.empty()) {
+    for (int band = 0; band < layout.band_count(); ++band) {
+      if (steps.before) steps.before(band);
+      render_band(scene, layout, band, port, stats, hooks, threads);
+      if (steps.after) steps.after(band);
+    }
+    return;
+  }
+  std::vector<std::unique_ptr<BandPatches>> owned;
+  std::vector<BandPatches*> bands;
+  for (int band = 0; band < layout.band_count(); ++band) {
+    owned.push_back(std::make_unique<BandPatches>(scene, layout, band, port, stats, hooks));
+    bands.push_back(owned.back().get());
+  }
+  BandStream::draw(bands, threads, steps);
 }
 
 }  // namespace fb76

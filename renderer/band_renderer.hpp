@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "framebuffer/band_layout.hpp"
 #include "renderer/fp11_float.hpp"
@@ -56,6 +57,7 @@ class BandPatches {
   struct Stores;
   struct Work;
   struct Ahead;
+  friend struct BandStream;
   void forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Work& work) const;
   void shade_ahead(Ahead& ahead, unsigned threads) const;
   void settle(Ahead& ahead, std::size_t chunk);
@@ -66,6 +68,10 @@ class BandPatches {
   void subdivide(const ScreenPatchEntry& patch, std::uint64_t max_visits, SubdivisionCounts& counts,
                  Fp11Errors& errors, const FragmentSink& fragment, const LeafSink& leaf) const;
   void record(const ScreenPatchEntry& patch, Work& work) const;
+  void record(const SubdivisionPart& part, Work& work) const;
+  // The parts a patch is shared out in (none: made whole), and the visits that split it so.
+  void share(const ScreenPatchEntry& patch, std::vector<SubdivisionPart>& parts, SubdivisionCounts& above) const;
+  void store_work(Ahead& ahead, std::size_t index, const ScreenPatchEntry& patch, const Work& work, std::size_t& next);
   const ScreenScene& scene_;
   int y0_, y1_;
   PixelWindow window_;
@@ -83,5 +89,19 @@ class BandPatches {
 // thread: the bus cycles, the picture and the counts are those of one thread.
 void render_band(const ScreenScene& scene, const BandLayout& layout, int band, FrameBufferPort& port,
                  RenderStats& stats, const RenderHooks& hooks = {}, unsigned threads = 1);
+
+// What the band program does around each band's patches (emu/band_scheduler.hpp): before them
+// the band's planes are made ready (cleared), after them its words are taken off (spooled).
+struct BandSteps {
+  std::function<void(int band)> before;
+  std::function<void(int band)> after;
+};
+
+// Every band of the layout in turn: steps.before(band), the band's patches as render_band draws
+// them, steps.after(band). With more than one thread the patches of the next band are subdivided
+// on the host while the band before is still stored and spooled, so the threads do not wait at
+// each band's end; the bus cycles, the picture and the counts are still those of one thread.
+void render_bands(const ScreenScene& scene, const BandLayout& layout, FrameBufferPort& port, RenderStats& stats,
+                  const RenderHooks& hooks, unsigned threads, const BandSteps& steps);
 
 }  // namespace fb76

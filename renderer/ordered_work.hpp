@@ -19,10 +19,10 @@ namespace fb76 {
 // Runs make(i, work) for every i in [0, count) on `threads` threads, the caller's among them,
 // and use(i, work) on the calling thread in the order of i, each as soon as its work is made.
 // At most 4 x threads works are made ahead of the one in use. The helpers make the works in
-// turn; the caller, rather than wait for the work it needs next, makes one itself, but only
-// while fewer than `threads` works from that one on have been taken up: else it would be busy
-// with a later work when the one it needs is ready, and its use of the works (the band's
-// stores, which no other thread can do) would wait. `use` gets the work's owner and
+// turn; the caller, rather than wait for the work it needs next, makes a later one itself. (Its
+// use of the works, the band's stores, which no other thread can do, may then wait for it: the
+// works should be short, and the band renderer shares a large patch out in parts for that.)
+// `use` gets the work's owner and
 // may keep the work (by moving it out) until it hands it back through its third argument,
 // recycle(std::move(work)); a work it leaves goes back at once. Works handed back go to `spare`
 // (the caller's, kept from call to call) for a later make, which gets them after work.reset():
@@ -46,8 +46,7 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
   std::condition_variable made, room;
 
   // The next work nobody has claimed, and a work to make it in; none when all are claimed or the
-  // caller stopped, or (the caller's, not waiting) when `ahead` works already wait to be used or
-  // `threads` are claimed from the one it needs next.
+  // caller stopped, or (the caller's, not waiting) when `ahead` works already wait to be used.
   const auto claim = [&](bool wait) -> std::optional<std::pair<std::size_t, std::unique_ptr<Work>>> {
     std::unique_lock lock(mutex);
     while (!stop && next < count && next >= used + ahead) {
@@ -55,7 +54,6 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
       room.wait(lock);
     }
     if (stop || next >= count) return std::nullopt;
-    if (!wait && next >= used + threads) return std::nullopt;
     std::unique_ptr<Work> work;
     if (!spare.empty()) work = std::move(spare.back()), spare.pop_back();
     return std::pair{next++, std::move(work)};

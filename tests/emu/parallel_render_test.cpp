@@ -3,6 +3,7 @@
 // one thread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -82,6 +83,10 @@ TEST(ParallelRender, PlainTeapotHasTheSameBusTraceOnTwoThreads) { expect_same_ma
 
 TEST(ParallelRender, Figure10HasTheSameBusTraceOnTwoThreads) { expect_same_machine("fig10-glazed.toml"); }
 
+// Patches that fill much of a band are shared among the threads in parts (renderer/band_renderer.cpp).
+TEST(ParallelRender, TheCloseUpSharedInPartsHasTheSameBusTraceOnTwoThreads) { expect_same_machine("closeup-body.toml"); }
+TEST(ParallelRender, TheMirrorSharedInPartsHasTheSameBusTraceOnTwoThreads) { expect_same_machine("fig5-anamorphic.toml"); }
+
 // A band's planes in host memory whose port hashes every word it reads and writes, in order.
 class TracedPort : public FrameBufferPort {
  public:
@@ -134,6 +139,52 @@ TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
   EXPECT_EQ(port_one.hash, port_two.hash);
   EXPECT_EQ(port_one.depth, port_two.depth);
   EXPECT_EQ(port_one.intensity, port_two.intensity);
+}
+
+// The same across bands (render_bands): with two threads the next band's patches, some of them
+// in parts, are subdivided before the band before is stored, with the pool as it stood; the
+// stores then give each patch the bound one thread gives it, and the same pieces are dropped.
+TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesAcrossBandsOnTwoThreads) {
+  constexpr int kSize = 128, kBandLines = 64;
+  Camera c;
+  c.eye = Vec3(0, -0.5, 1.2), c.look_at = Vec3(0, 8, 0), c.up = Vec3(0, 0, 1), c.fov_degrees = 50;
+  std::vector<BezierPatch> patches;
+  for (int k = 0; k < 3; ++k) {
+    BezierPatch p = test::flat_patch(Vec3(-4 + 0.5 * k, 0, 0), Vec3(8, 0, 0), Vec3(0, 32, 0));
+    p.p[5].y = 1.1e12;
+    patches.push_back(p);
+  }
+  patches.push_back(test::flat_patch(Vec3(-3, 2, -2), Vec3(6, 0, 0), Vec3(0, 0, 4)));  // fills both bands
+  const Scene scene = test::scene_of(c, patches);
+  const ScreenScene screen(scene, kSize, kSize);
+  const BandLayout layout(kSize, kSize, kBandLines);
+  struct Run {
+    TracedPort port{kSize};
+    RenderStats stats;
+    std::vector<std::uint16_t> bands;  // every band's planes as they were spooled
+  };
+  const auto run = [&](Run& r, unsigned threads) {
+    const BandSteps steps{[&r](int) {
+                            std::fill(r.port.depth.begin(), r.port.depth.end(), 65535);
+                            std::fill(r.port.intensity.begin(), r.port.intensity.end(), 0);
+                          },
+                          [&r](int) {
+                            r.bands.insert(r.bands.end(), r.port.depth.begin(), r.port.depth.end());
+                            r.bands.insert(r.bands.end(), r.port.intensity.begin(), r.port.intensity.end());
+                          }};
+    render_bands(screen, layout, r.port, r.stats, {}, threads, steps);
+  };
+  Run one, two;
+  run(one, 1);
+  run(two, 2);
+  ASSERT_GT(one.stats.subdivision.bounded, 0u) << "the scene must reach the bound";
+  EXPECT_GT(one.stats.fragments_shaded, 0u);
+  EXPECT_EQ(one.stats.patches, 2u * patches.size());
+  expect_the_same_counts(one.stats, two.stats);
+  EXPECT_EQ(one.stats.patches, two.stats.patches);
+  EXPECT_EQ(one.stats.patches_culled, two.stats.patches_culled);
+  EXPECT_EQ(one.port.hash, two.port.hash);
+  EXPECT_EQ(one.bands, two.bands);
 }
 
 // With two threads the fragments that will pass their depth tests are shaded ahead, on a

@@ -50,16 +50,18 @@ TEST(OrderedWork, EachWorkIsUsedOnceInOrderOnTheCallerWithWhatWasMadeForIt) {
     }
 }
 
-// The helpers slow, the caller quick: while it waits for work i the caller makes only works
-// i .. i + threads - 1, never one further ahead that would keep it from using work i once made.
-TEST(OrderedWork, TheCallerMakesNoWorkAsFarAheadAsTheThreads) {
+// The helpers slow, the caller quick: while it waits for work i, which a helper is making, the
+// caller makes the later works itself (all but the few the helpers hold), never further ahead of
+// the one it needs than the 4 x threads bound.
+TEST(OrderedWork, TheCallerMakesLaterWorksWhileItsOwnIsMade) {
+  constexpr std::size_t kCount = 60;
   for (unsigned threads : {2u, 3u}) {
     std::vector<std::unique_ptr<Square>> spare;
     std::size_t used = 0;  // the caller's own count
     std::size_t farthest = 0, by_caller = 0;
     const std::thread::id caller = std::this_thread::get_id();
     make_in_parallel_use_in_order<Square>(
-        60, threads,
+        kCount, threads,
         [&](std::size_t i, Square& w) {
           w.of = i;
           if (std::this_thread::get_id() != caller) {
@@ -70,8 +72,8 @@ TEST(OrderedWork, TheCallerMakesNoWorkAsFarAheadAsTheThreads) {
           farthest = std::max(farthest, i - used);
         },
         [&](std::size_t, std::unique_ptr<Square>&, const auto&) { ++used; }, spare);
-    EXPECT_GT(by_caller, 0u) << threads << " threads";
-    EXPECT_LT(farthest, threads) << threads << " threads";
+    EXPECT_GT(3 * by_caller, 2 * kCount) << threads << " threads";
+    EXPECT_LT(farthest, 4 * threads) << threads << " threads";
   }
 }
 

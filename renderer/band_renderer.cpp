@@ -10,7 +10,6 @@
 #include "renderer/environment.hpp"
 #include "renderer/fragment_shader.hpp"
 #include "renderer/ordered_work.hpp"
-#include "renderer/parallel_for.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/shading_in.hpp"
 #include "renderer/subdivision_in.hpp"
@@ -374,20 +373,22 @@ void BandPatches::forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Wo
     if (std::uint16_t* h = held(leaf.x, leaf.y)) *h = stores_->catmull.depth_after(leaf, *h);
 }
 
-void BandPatches::shade_ahead(Ahead& ahead, unsigned threads) const {
+std::size_t BandPatches::begin_shading(Ahead& ahead) const {
   const std::size_t slots = ahead.to_shade.size(), chunks = (slots + Ahead::kChunk - 1) / Ahead::kChunk;
   ahead.shaded.resize(slots);
   ahead.counted.assign(chunks, RenderStats{});
   ahead.stored.assign(slots, 0);
   ahead.as_forecast.assign(chunks, 1);
+  return chunks;
+}
+
+void BandPatches::shade_chunk(Ahead& ahead, std::size_t chunk) const {
   const FragmentShader& shader = stores_->store.shader();
-  for_each_in_parallel(chunks, threads, [&](std::size_t chunk) {
-    const std::size_t end = std::min(slots, (chunk + 1) * Ahead::kChunk);
-    for (std::size_t slot = chunk * Ahead::kChunk; slot < end; ++slot) {
-      const Ahead::ToShade& t = ahead.to_shade[slot];
-      ahead.shaded[slot] = shader.shade(*t.patch, *t.fragment, ahead.counted[chunk]);
-    }
-  });
+  const std::size_t end = std::min(ahead.to_shade.size(), (chunk + 1) * Ahead::kChunk);
+  for (std::size_t slot = chunk * Ahead::kChunk; slot < end; ++slot) {
+    const Ahead::ToShade& t = ahead.to_shade[slot];
+    ahead.shaded[slot] = shader.shade(*t.patch, *t.fragment, ahead.counted[chunk]);
+  }
 }
 
 // A chunk's counts once its last slot is stored: as counted while shaded if every slot of it was
@@ -497,49 +498,62 @@ struct BandStream {
       for (const ScreenPatchEntry& p : patches) stats.patches_culled += b.culled(p) ? 1 : 0;
       begun = true;
     };
-    const auto end_band = [&](const auto& recycle) {
-      store_kept(*bands[band], ahead, threads, recycle);
+    const auto end_band = [&](const auto& crew) {
+      store_kept(*bands[band], ahead, crew);
       if (steps.after) steps.after(static_cast<int>(band));
       ++band, begun = false;
     };
     // Every band before `next` ended (those that draw nothing begun and ended on the way).
-    const auto end_bands_before = [&](std::size_t next, const auto& recycle) {
+    const auto end_bands_before = [&](std::size_t next, const auto& crew) {
       while (band < next) {
         if (!begun) begin_band();
-        end_band(recycle);
+        end_band(crew);
       }
     };
-    const auto use = [&](std::size_t i, std::unique_ptr<Work>& work, const auto& recycle) {
+    // The last work ends the last bands while the helpers are still there to shade.
+    const auto use = [&](std::size_t i, std::unique_ptr<Work>& work, const auto& crew) {
       const Drawn& d = drawn_list[items[i].drawn];
-      end_bands_before(d.band, recycle);
+      end_bands_before(d.band, crew);
       if (!begun) begin_band();
       patch.works.push_back(std::move(work));
       if (!items[i].last) return;
       patch.index = d.patch, patch.above = d.above;
-      keep(*bands[band], ahead, patch, threads, recycle);
+      keep(*bands[band], ahead, patch, crew);
+      if (i + 1 == items.size()) end_bands_before(bands.size(), crew);
     };
     make_in_parallel_use_in_order<Work>(items.size(), threads, make, use, spare);
-    end_bands_before(bands.size(), [](std::unique_ptr<Work> work) { spare.push_back(std::move(work)); });
+    end_bands_before(bands.size(), NoCrew{spare});  // when no band draws a patch
   }
 
-  // The patches kept so far shaded and stored, and their works handed back.
-  template <class Recycle>
-  static void store_kept(BandPatches& band, Ahead& ahead, unsigned threads, const Recycle& recycle) {
-    band.shade_ahead(ahead, threads);
+  // The patches kept so far shaded (their chunks shared out among the threads) and stored, and
+  // their works handed back.
+  template <class Crew>
+  static void store_kept(BandPatches& band, Ahead& ahead, const Crew& crew) {
+    crew.for_each(band.begin_shading(ahead), [&](std::size_t chunk) { band.shade_chunk(ahead, chunk); });
     band.store_ahead(ahead);
     for (Ahead::Patch& p : ahead.patches)
-      for (auto& work : p.works) recycle(std::move(work));
+      for (auto& work : p.works) crew(std::move(work));
     ahead.next_round();
   }
 
+  // With no works, nothing to share.
+  struct NoCrew {
+    std::vector<std::unique_ptr<Work>>& spare;
+    void operator()(std::unique_ptr<Work> work) const { spare.push_back(std::move(work)); }
+    template <class Job>
+    void for_each(std::size_t n, const Job& job) const {
+      for (std::size_t k = 0; k < n; ++k) job(k);
+    }
+  };
+
   // A patch's works in its turn: made again whole if they are not what the bound the stores give
   // it makes, its depth tests forecast, and kept to be stored with the others of its round.
-  template <class Recycle>
-  static void keep(BandPatches& band, Ahead& ahead, Ahead::Patch& patch, unsigned threads, const Recycle& recycle) {
+  template <class Crew>
+  static void keep(BandPatches& band, Ahead& ahead, Ahead::Patch& patch, const Crew& crew) {
     const ScreenPatchEntry& entry = band.scene_.patches[patch.index];
     const std::uint64_t allowance = band.allowance();
     if (!made_as_with(patch, allowance)) {
-      while (patch.works.size() > 1) recycle(std::move(patch.works.back())), patch.works.pop_back();
+      while (patch.works.size() > 1) crew(std::move(patch.works.back())), patch.works.pop_back();
       patch.above = {};
       Work& whole = *patch.works.front();
       whole.reset();
@@ -550,7 +564,7 @@ struct BandStream {
     for (const auto& work : patch.works) band.forecast(ahead, entry, *work);
     ahead.patches.push_back(std::move(patch));
     patch = {};
-    if (ahead.pending.size() >= Ahead::kRound) store_kept(band, ahead, threads, recycle);
+    if (ahead.pending.size() >= Ahead::kRound) store_kept(band, ahead, crew);
   }
 
   // The patch's works as one subdivision with `visits` allowed would make them: one work, the

@@ -59,7 +59,8 @@ class BandPatches {
   struct Ahead;
   friend struct BandStream;
   void forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Work& work) const;
-  void shade_ahead(Ahead& ahead, unsigned threads) const;
+  std::size_t begin_shading(Ahead& ahead) const;  // the chunks of the round to shade
+  void shade_chunk(Ahead& ahead, std::size_t chunk) const;
   void settle(Ahead& ahead, std::size_t chunk);
   void store_ahead(Ahead& ahead);
   bool culled(const ScreenPatchEntry& patch) const;

@@ -3,10 +3,10 @@
 // machine sees the same bus cycles whatever the number of threads (docs/benchmarks.md).
 #pragma once
 
-#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -16,18 +16,92 @@
 
 namespace fb76 {
 
+namespace ordered_work_detail {
+
+// What the caller and the helpers share, under `mutex`.
+struct Shared {
+  std::mutex mutex;
+  std::condition_variable made, room, job_done;
+  std::size_t next = 0, used = 0;  // the next work to claim, the works used
+  bool stop = false;
+  // A job shared out (OrderedCrew::for_each): its items job_next .. job_count - 1 not taken yet,
+  // job_left not done yet, and the first exception one threw.
+  const std::function<void(std::size_t)>* job = nullptr;
+  std::size_t job_next = 0, job_count = 0, job_left = 0;
+  std::exception_ptr job_error;
+
+  bool job_waiting() const { return job_next < job_count; }
+  // Runs the job's next item, if one is left; the lock is held on entry and on return.
+  bool run_job_item(std::unique_lock<std::mutex>& lock) {
+    if (!job_waiting()) return false;
+    const std::size_t k = job_next++;
+    const std::function<void(std::size_t)>& f = *job;
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      f(k);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    if (error && !job_error) job_error = error;
+    if (--job_left == 0) job_done.notify_all();
+    return true;
+  }
+};
+
+}  // namespace ordered_work_detail
+
+// What `use` gets besides its work. crew(std::move(work)) hands a work back, for a later make.
+// crew.for_each(n, job) runs job(k) for every k in [0, n) on all the threads: on the caller, and
+// on each helper before the next work it makes; it returns when all are done, and then throws
+// the first exception a job threw.
+template <class Work>
+class OrderedCrew {
+ public:
+  OrderedCrew(ordered_work_detail::Shared& shared, std::vector<std::unique_ptr<Work>>& spare)
+      : shared_(shared), spare_(spare) {}
+
+  void operator()(std::unique_ptr<Work> work) const {
+    const std::lock_guard lock(shared_.mutex);
+    spare_.push_back(std::move(work));
+  }
+
+  template <class Job>
+  void for_each(std::size_t n, const Job& job) const {
+    if (n == 0) return;
+    const std::function<void(std::size_t)> f = [&job](std::size_t k) { job(k); };
+    std::unique_lock lock(shared_.mutex);
+    shared_.job = &f;
+    shared_.job_next = 0, shared_.job_count = n, shared_.job_left = n;
+    shared_.room.notify_all();
+    while (shared_.run_job_item(lock)) {
+    }
+    shared_.job_done.wait(lock, [this] { return shared_.job_left == 0; });
+    shared_.job = nullptr, shared_.job_next = shared_.job_count = 0;
+    if (const std::exception_ptr error = std::exchange(shared_.job_error, nullptr)) {
+      lock.unlock();
+      std::rethrow_exception(error);
+    }
+  }
+
+ private:
+  ordered_work_detail::Shared& shared_;
+  std::vector<std::unique_ptr<Work>>& spare_;
+};
+
 // Runs make(i, work) for every i in [0, count) on `threads` threads, the caller's among them,
-// and use(i, work) on the calling thread in the order of i, each as soon as its work is made.
-// At most 4 x threads works are made ahead of the one in use. The helpers make the works in
-// turn; the caller, rather than wait for the work it needs next, makes a later one itself. (Its
-// use of the works, the band's stores, which no other thread can do, may then wait for it: the
-// works should be short, and the band renderer shares a large patch out in parts for that.)
-// `use` gets the work's owner and
-// may keep the work (by moving it out) until it hands it back through its third argument,
-// recycle(std::move(work)); a work it leaves goes back at once. Works handed back go to `spare`
-// (the caller's, kept from call to call) for a later make, which gets them after work.reset():
-// the works' buffers keep their room, so the bands and pictures of a run do not grow (and copy,
-// and fault in) new ones for every patch.
+// and use(i, work, crew) on the calling thread in the order of i, each as soon as its work is
+// made. At most 4 x threads works are made ahead of the one in use. The helpers make the works
+// in turn, and take the items of a job the caller shares out (crew.for_each) before any further
+// work; they live until the last work is used, so a job may come with it. The caller, rather
+// than wait for the work it needs next, makes a later one itself. (Its use of the works, the
+// band's stores, which no other thread can do, may then wait for it: the works should be short,
+// and the band renderer shares a large patch out in parts for that.) `use` may keep the work
+// (by moving it out) until it hands it back through the crew; a work it leaves goes back at
+// once. Works handed back go to `spare` (the caller's, kept from call to call) for a later make,
+// which gets them after work.reset(): the works' buffers keep their room, so the bands and
+// pictures of a run do not grow (and copy, and fault in) new ones for every patch.
 // What make throws is thrown by the caller when it reaches that work; what use throws stops the
 // others after the work they are making.
 template <class Work, class Make, class Use>
@@ -40,30 +114,16 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
   };
   std::vector<Slot> slots(count);
   const std::size_t ahead = 4 * static_cast<std::size_t>(threads);
-  std::size_t next = 0, used = 0;  // under the mutex: the next work to claim, the works used
-  bool stop = false;
-  std::mutex mutex;
-  std::condition_variable made, room;
+  ordered_work_detail::Shared s;
+  const OrderedCrew<Work> crew(s, spare);
 
-  // The next work nobody has claimed, and a work to make it in; none when all are claimed or the
-  // caller stopped, or (the caller's, not waiting) when `ahead` works already wait to be used.
-  const auto claim = [&](bool wait) -> std::optional<std::pair<std::size_t, std::unique_ptr<Work>>> {
-    std::unique_lock lock(mutex);
-    while (!stop && next < count && next >= used + ahead) {
-      if (!wait) return std::nullopt;
-      room.wait(lock);
-    }
-    if (stop || next >= count) return std::nullopt;
+  const auto claimable = [&] { return s.next < count && s.next < s.used + ahead; };
+  // Makes work i in a spare work (or a new one); the lock is held on entry and on return.
+  const auto make_claimed = [&](std::unique_lock<std::mutex>& lock) {
+    const std::size_t i = s.next++;
     std::unique_ptr<Work> work;
     if (!spare.empty()) work = std::move(spare.back()), spare.pop_back();
-    return std::pair{next++, std::move(work)};
-  };
-
-  // Makes the next work if one may be claimed; false when none was.
-  const auto make_next = [&](bool wait) -> bool {
-    auto claimed = claim(wait);
-    if (!claimed) return false;
-    auto& [i, work] = *claimed;
+    lock.unlock();
     if (work) {
       work->reset();
     } else {
@@ -75,57 +135,58 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     } catch (...) {
       error = std::current_exception();
     }
-    {
-      const std::lock_guard lock(mutex);
-      slots[i].work = std::move(work);
-      slots[i].error = error;
-      slots[i].ready = true;
-    }
-    made.notify_all();
-    return true;
+    lock.lock();
+    slots[i].work = std::move(work);
+    slots[i].error = error;
+    slots[i].ready = true;
+    s.made.notify_all();
   };
 
-  const auto recycle = [&](std::unique_ptr<Work> work) {
-    const std::lock_guard lock(mutex);
-    spare.push_back(std::move(work));
+  // A helper: the job's items first, then the next work, until the caller is done.
+  const auto help = [&] {
+    std::unique_lock lock(s.mutex);
+    for (;;) {
+      s.room.wait(lock, [&] { return s.stop || s.job_waiting() || claimable(); });
+      if (s.run_job_item(lock)) continue;
+      if (s.stop) return;
+      make_claimed(lock);
+    }
   };
 
   // Joined before the slots go, also when `use` throws: the helpers stop at their next claim.
   struct Helpers {
-    std::mutex& mutex;
-    bool& stop;
-    std::condition_variable& room;
+    ordered_work_detail::Shared& s;
     std::vector<std::jthread> threads;
     ~Helpers() {  // the jthreads join after this, as members go
       {
-        const std::lock_guard lock(mutex);
-        stop = true;
+        const std::lock_guard lock(s.mutex);
+        s.stop = true;
       }
-      room.notify_all();
+      s.room.notify_all();
     }
-  } helpers{mutex, stop, room, {}};
-  for (unsigned t = 1; t < threads && t < count; ++t)
-    helpers.threads.emplace_back([&make_next] { while (make_next(true)) {} });
+  } helpers{s, {}};
+  for (unsigned t = 1; t < threads && t < count; ++t) helpers.threads.emplace_back(help);
 
   for (std::size_t i = 0; i < count; ++i) {
-    std::unique_lock lock(mutex);
+    std::unique_lock lock(s.mutex);
     while (!slots[i].ready) {
-      lock.unlock();
-      const bool made_one = make_next(false);  // rather than wait, make a later one
-      lock.lock();
-      if (!made_one) made.wait(lock, [&] { return slots[i].ready; });
+      if (claimable()) {
+        make_claimed(lock);  // rather than wait, make a later one
+      } else {
+        s.made.wait(lock);
+      }
     }
     std::unique_ptr<Work> work = std::move(slots[i].work);
     const std::exception_ptr error = slots[i].error;
     lock.unlock();
     if (error) std::rethrow_exception(error);
-    use(i, work, recycle);
-    if (work) recycle(std::move(work));
+    use(i, work, crew);
+    if (work) crew(std::move(work));
     {
-      const std::lock_guard keep(mutex);
-      ++used;
+      const std::lock_guard keep(s.mutex);
+      ++s.used;
     }
-    room.notify_all();
+    s.room.notify_all();
   }
 }
 

@@ -93,5 +93,42 @@ TEST(OrderedWork, WhatMakeThrowsIsThrownWhereTheCallerReachesThatWork) {
   }
 }
 
+// A job the caller shares out while it uses a work (crew.for_each, as the band renderer shades
+// a round): every item runs once, the helpers take items too (here the first items wait until
+// two threads are in the job at once, so one thread alone would time out), also with the last work,
+// and what an item throws comes out of for_each once all are done.
+TEST(OrderedWork, AJobSharedOutRunsEachItemOnceOnSeveralThreads) {
+  constexpr std::size_t kCount = 7, kItems = 40;
+  for (unsigned threads : {2u, 3u}) {
+    std::vector<std::unique_ptr<Square>> spare;
+    std::size_t jobs = 0, met_in_all = 0;
+    make_in_parallel_use_in_order<Square>(
+        kCount, threads, [](std::size_t i, Square& w) { w.of = i; },
+        [&](std::size_t i, std::unique_ptr<Square>&, const auto& crew) {
+          if (i % 2 == 0 && i + 1 != kCount) return;  // the odd works and the last one
+          std::vector<std::atomic<int>> runs(kItems);
+          std::atomic<int> inside{0};
+          std::atomic<bool> met{false};
+          crew.for_each(kItems, [&](std::size_t k) {
+            ++runs[k];
+            ++inside;
+            const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+            while (k < 4 && !met && inside < 2 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+            met = met || inside >= 2;
+            --inside;
+          });
+          for (std::size_t k = 0; k < kItems; ++k) EXPECT_EQ(runs[k].load(), 1) << "item " << k;
+          met_in_all += met ? 1 : 0;
+          ++jobs;
+          EXPECT_THROW(crew.for_each(kItems, [](std::size_t k) {
+            if (k == 7) throw std::runtime_error("item 7");
+          }), std::runtime_error);
+        },
+        spare);
+    EXPECT_EQ(jobs, kCount / 2 + 1) << threads << " threads";
+    EXPECT_EQ(met_in_all, jobs) << threads << " threads: a helper took part in every job";
+  }
+}
+
 }  // namespace
 }  // namespace fb76

@@ -47,10 +47,10 @@ class BandPatches {
   // `index` is what the hooks are told; `patch` must outlive the call only.
   void draw(std::size_t index, const ScreenPatchEntry& patch);
   // The scene's own patches, in scene order. With more than one thread they are subdivided
-  // ahead on the host, each with the visits the pool may still have for it (one whose work would
-  // differ under the bound that draw() gives it is subdivided again here), then the fragments
-  // that will pass their depth tests are shaded on the threads, and all are stored on this
-  // thread in scene order: the stores and counts are those of one thread.
+  // ahead on the host (a large one in parts), each with the visits the pool may still have for
+  // it (one whose work would differ under the bound that draw() gives it is subdivided again
+  // here), then the fragments that will pass their depth tests are shaded on the threads, and
+  // all are stored on this thread in scene order: the stores and counts are those of one thread.
   void draw_all(unsigned threads);
 
  private:

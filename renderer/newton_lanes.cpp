@@ -5,6 +5,8 @@
 // with each other.
 #include "renderer/newton_lanes.hpp"
 
+#include <type_traits>
+
 #include "renderer/avx2_lanes.hpp"
 #include "renderer/lanes.hpp"
 
@@ -114,6 +116,8 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
   Lanes ds_x = splat(1), ds_y = splat(0), dt_x = splat(0), dt_y = splat(1);
   Mask derived{}, failed{}, outside{};
   Mask points{}, residuals{}, derivations{}, updates{}, near_tests{};
+  Lanes last_iw = splat(1), last_sx = splat(0), last_sy = splat(0);  // at the last point
+  bool evaluated = false;
   for (int step = 0; step < in.max_steps && any(active); ++step) {
     at_s = select(active, next_s, at_s), at_t = select(active, next_t, at_t);
     const LanePoint p = net.point(at_s, at_t);
@@ -124,6 +128,7 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
     count(residuals, active);
     const Lanes iw = 1.0 / p.w;
     const Lanes sx = p.x * iw, sy = p.y * iw;
+    last_iw = iw, last_sx = sx, last_sy = sy, evaluated = true;
     const Lanes fx = sx - cx, fy = sy - cy;
     residual = select(active, max(abs(fx), abs(fy)), residual);
     active &= ~(residual < in.converged);
@@ -148,6 +153,17 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
     outside |= active & ~inside;
     active &= inside;
   }
+  // A scanned piece's footprints: the derivatives where each lane stopped (the net's last point,
+  // every lane's).
+  Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{};
+  if constexpr (std::is_same_v<In, NewtonLanesIn>) {
+    if (evaluated) {
+      LanePoint qs, qt;
+      net.derivatives(qs, qt);
+      at_ds_x = (qs.x - last_sx * qs.w) * last_iw, at_ds_y = (qs.y - last_sy * qs.w) * last_iw;
+      at_dt_x = (qt.x - last_sx * qt.w) * last_iw, at_dt_y = (qt.y - last_sy * qt.w) * last_iw;
+    }
+  }
   out.points += total(points), out.residuals += total(residuals), out.derivations += total(derivations);
   out.updates += total(updates), out.near_tests += total(near_tests);
   for (int k = 0; k < n; ++k) {
@@ -156,6 +172,7 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
     out.s[c] = at_s[k], out.t[c] = at_t[k], out.residual[c] = residual[k];
     out.ds_x[c] = ds_x[k], out.ds_y[c] = ds_y[k], out.dt_x[c] = dt_x[k], out.dt_y[c] = dt_y[k];
     out.derived[c] = derived[k] != 0;
+    out.at_ds_x[c] = at_ds_x[k], out.at_ds_y[c] = at_ds_y[k], out.at_dt_x[c] = at_dt_x[k], out.at_dt_y[c] = at_dt_y[k];
   }
 }
 

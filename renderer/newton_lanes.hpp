@@ -53,6 +53,9 @@ struct NewtonLanesOut {
   double s[kNewtonBatch], t[kNewtonBatch], residual[kNewtonBatch];
   double ds_x[kNewtonBatch], ds_y[kNewtonBatch], dt_x[kNewtonBatch], dt_y[kNewtonBatch];
   bool derived[kNewtonBatch];
+  // Of a scanned piece's centres (NewtonLanesIn) only: the screen derivatives at the last point
+  // itself, the pixel's own for its footprint.
+  double at_ds_x[kNewtonBatch], at_ds_y[kNewtonBatch], at_dt_x[kNewtonBatch], at_dt_y[kNewtonBatch];
   // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
   // derived, updates made, second square tests.
   std::uint64_t points, residuals, derivations, updates, near_tests;

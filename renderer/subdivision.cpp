@@ -281,11 +281,10 @@ class PowerNet {
 
 enum class Solve { inside, outside, failed };
 
-// The screen derivatives of a leaf's image along s and t, where Newton last stepped (known
-// unless its start was already the solution).
+// The screen derivatives of a scanned piece's image along s and t at a centre's solution (the
+// net's point where Newton stopped): the pixel's own, for its texture footprint.
 struct ScreenJacobian {
   Vec2 ds, dt;
-  bool known;
 };
 
 // A solution inside a leaf: its parameters in the leaf's square and its eye depth.
@@ -369,8 +368,8 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
                    SubdivisionCounts& counts, ScreenJacobian* jacobian = nullptr) {
   SolveTally tally{counts, 0, {}};
   Vec2 next = start, at = start, ds(1, 0), dt(0, 1);
-  Real residual = std::numeric_limits<Real>::max(), depth = 0;
-  bool derived = false;  // ds and dt are the screen derivatives at the last step's start
+  Real residual = std::numeric_limits<Real>::max(), depth = 0, last_iw = 1;
+  Vec2 last_screen(0);  // at the last point
   for (int step = 0; step < kNewtonSteps; ++step) {
     at = next;
     NetPoint p{n.point(at), Vec4(0), Vec4(0)};
@@ -380,6 +379,7 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
     tally.ops += kResidualOps;
     const Real iw = 1 / p.q.w;
     const Vec2 screen(p.q.x * iw, p.q.y * iw);
+    last_iw = iw, last_screen = screen;
     const Vec2 f = screen - c;
     residual = std::max(abs(f.x), abs(f.y));
     depth = p.q.z;
@@ -389,7 +389,6 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
     // d(X/W) = (dX - (X/W) dW) / W
     ds = Vec2((p.qs.x - screen.x * p.qs.w) * iw, (p.qs.y - screen.y * p.qs.w) * iw);
     dt = Vec2((p.qt.x - screen.x * p.qt.w) * iw, (p.qt.y - screen.y * p.qt.w) * iw);
-    derived = true;
     const Real det = ds.x * dt.y - ds.y * dt.x;
     tally.ops += kDerivativeOps;
     if (!(abs(det) > 0)) break;
@@ -404,7 +403,12 @@ Solve solve_centre(Net& n, Vec2 c, Vec2 start, bool folds, Real& s, Real& t, Rea
   if (r != Solve::inside) return r;
   s = st.x, t = st.y;
   eye_depth = depth;
-  if (jacobian) *jacobian = ScreenJacobian{ds, dt, derived};
+  if (jacobian) {  // at the last point itself (the net's last evaluation), counted by its user
+    Vec4 qs, qt;
+    n.derivatives(qs, qt);
+    *jacobian = ScreenJacobian{Vec2((qs.x - last_screen.x * qs.w) * last_iw, (qs.y - last_screen.y * qs.w) * last_iw),
+                               Vec2((qt.x - last_screen.x * qt.w) * last_iw, (qt.y - last_screen.y * qt.w) * last_iw)};
+  }
   return Solve::inside;
 }
 
@@ -468,7 +472,7 @@ class ScanLanes {
       a.solve = lane_end(o, k, at, a.answer.st, counts.ops);
       if (a.solve != Solve::inside) continue;
       a.answer.eye_depth = net_.depth(at);
-      a.jacobian = ScreenJacobian{Vec2(o.ds_x[k], o.ds_y[k]), Vec2(o.dt_x[k], o.dt_y[k]), o.derived[k]};
+      a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
     }
   }
 
@@ -511,8 +515,11 @@ constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 1
 
 // The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
 // bilinear map of their corners, whose W varies by at most kScanWSpread (the image is then that
-// of the projected net to well under a pixel).
-constexpr Real kScanFlat = 0.125;
+// of the projected net to well under a pixel). Half a pixel: the bilinear map's preimage of a
+// centre is then a start from which Newton on the piece's own net reaches it in a few steps
+// (1/8 until the fragments' footprints were taken at their solutions rather than where Newton
+// last stepped, which tied the textured pictures to the start).
+constexpr Real kScanFlat = 0.5;
 constexpr Real kScanWSpread = 1.0 / 16;
 constexpr int kBilinearSteps = 4;          // from the middle
 constexpr int kBilinearStepsOnTheRow = 2;  // from the centre before
@@ -949,7 +956,7 @@ class Subdivider {
     flush_leaves();  // the leaves before this piece go out first
     const auto solve_batch = [&] {
       lanes.solve(batch.data(), n, answers.data(), counts_);
-      for (int k = 0; k < n; ++k) emit_if_covered(piece, net, batch[k], answers[k]);
+      for (int k = 0; k < n; ++k) emit_if_covered(piece, batch[k], answers[k]);
       n = 0;
     };
     const BilinearStarts starts(screen, centres);
@@ -967,7 +974,7 @@ class Subdivider {
     if (n > 0) solve_batch();
   }
 
-  void emit_if_covered(const Piece& piece, PowerNet& net, const ScanStart& centre, const ScanAnswer& a) {
+  void emit_if_covered(const Piece& piece, const ScanStart& centre, const ScanAnswer& a) {
     if (a.solve == Solve::failed) ++counts_.newton_failures;
     if (a.solve != Solve::inside) return;
     counts_.ops += kClipTestOps;
@@ -975,24 +982,13 @@ class Subdivider {
       ++counts_.clipped;
       return;
     }
-    emit_scanned(piece, net, centre.x, centre.y, a.answer, a.jacobian);
+    emit_scanned(piece, a.answer, centre.x, centre.y, a.jacobian);
   }
 
   // A scanned fragment's corners are those of its own pixel, at the parameters the surface's
   // derivatives there give them: the texture filter's affine map is then the pixel's.
-  void emit_scanned(const Piece& piece, PowerNet& net, int x, int y, const Answer& a, ScreenJacobian j) {
-    if (!j.known) {
-      const Vec4 q = net.point(a.st);
-      Vec4 qs, qt;
-      net.derivatives(qs, qt);
-      ++counts_.net_evaluations;
-      counts_.ops += PowerNet::kPointOps + PowerNet::kDerivativesOps + kResidualOps + kDerivativeOps;
-      const Real iw = 1 / q.w;
-      const Vec2 p(q.x * iw, q.y * iw);
-      j = ScreenJacobian{Vec2((qs.x - p.x * qs.w) * iw, (qs.y - p.y * qs.w) * iw),
-                         Vec2((qt.x - p.x * qt.w) * iw, (qt.y - p.y * qt.w) * iw), true};
-    }
-    counts_.ops += kScannedCornersOps;
+  void emit_scanned(const Piece& piece, const Answer& a, int x, int y, const ScreenJacobian& j) {
+    counts_.ops += PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
     const Vec2 ju = j.ds / piece.du, jv = j.dt / piece.dv;  // screen per unit of u and of v
     const Real det = ju.x * jv.y - ju.y * jv.x;
     const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);

@@ -88,7 +88,8 @@ NewtonLanesIn alone(const NewtonLanesIn& in, int k) {
 void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, int j) {
   EXPECT_EQ(a.end[i], b.end[j]);
   for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
-                           &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y})
+                           &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
+                           &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y})
     EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
   EXPECT_EQ(a.derived[i], b.derived[j]);
 }
@@ -112,6 +113,26 @@ void screen_point(const NewtonLanesIn& in, int, double s, double t, double& x, d
     for (int j = 0; j < 4; ++j)
       for (int c = 0; c < 4; ++c) q[c] += in.a[4 * i + j][c] * std::pow(s, i) * std::pow(t, j);
   x = q[0] / q[3], y = q[1] / q[3];
+}
+
+// A scanned piece's lane: the screen derivatives it gives at its last point are those of the
+// net there, by central differences of the direct sums (a step of 1e-5 of the square: errors
+// about 1e-10 against derivatives of a few pixels); leaves give none.
+void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut& o, int k) {
+  constexpr double h = 1e-5;
+  double x0, y0, x1, y1;
+  screen_point(in, k, o.s[k] - h, o.t[k], x0, y0);
+  screen_point(in, k, o.s[k] + h, o.t[k], x1, y1);
+  EXPECT_NEAR(o.at_ds_x[k], (x1 - x0) / (2 * h), 1e-6);
+  EXPECT_NEAR(o.at_ds_y[k], (y1 - y0) / (2 * h), 1e-6);
+  screen_point(in, k, o.s[k], o.t[k] - h, x0, y0);
+  screen_point(in, k, o.s[k], o.t[k] + h, x1, y1);
+  EXPECT_NEAR(o.at_dt_x[k], (x1 - x0) / (2 * h), 1e-6);
+  EXPECT_NEAR(o.at_dt_y[k], (y1 - y0) / (2 * h), 1e-6);
+}
+void expect_footprint_derivatives(const NewtonLeavesIn&, const NewtonLanesOut& o, int k) {
+  EXPECT_EQ(o.at_ds_x[k], 0.0);
+  EXPECT_EQ(o.at_dt_y[k], 0.0);
 }
 
 NewtonLanesIn pieces(std::mt19937& rng, int n) {
@@ -140,6 +161,7 @@ void check_width(void (*solve)(const In&, NewtonLanesOut&), In (*make)(std::mt19
         screen_point(in, k, together.s[k], together.t[k], x, y);
         EXPECT_NEAR(x, in.cx[k], 1e-8);
         EXPECT_NEAR(y, in.cy[k], 1e-8);
+        expect_footprint_derivatives(in, together, k);
       }
     }
     EXPECT_EQ(together.points, alone_points);

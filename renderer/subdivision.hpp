@@ -64,6 +64,7 @@ struct SubdivisionCounts {
   std::uint64_t newton_iterations = 0; // Newton steps taken towards a pixel centre
   FloatOps ops;                        // what all of it computed
 
+  bool operator==(const SubdivisionCounts&) const = default;
   SubdivisionCounts& operator+=(const SubdivisionCounts& o) {
     splits += o.splits, leaves += o.leaves, scanned += o.scanned, culled += o.culled, capped += o.capped, bounded += o.bounded;
     newton_failures += o.newton_failures, clipped += o.clipped, visits += o.visits;

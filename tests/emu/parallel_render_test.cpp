@@ -112,20 +112,25 @@ class TracedPort : public FrameBufferPort {
 
 // Patches that reach the work bound (renderer/work_bound.hpp): one thread draws on the shared
 // pool in scene order, and several threads, which subdivide ahead of it, drop the same pieces.
-TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
-  constexpr int kSize = 64;
+// `pulled` planes each with a control point pulled 10^12 away (hostile_geometry_test.cpp): each
+// would take hundreds of millions of steps, so each one draws on the pool until it is spent; and
+// then `last`, an ordinary patch.
+Scene scene_at_the_bound(int pulled, const BezierPatch& last) {
   Camera c;
   c.eye = Vec3(0, -0.5, 1.2), c.look_at = Vec3(0, 8, 0), c.up = Vec3(0, 0, 1), c.fov_degrees = 50;
   std::vector<BezierPatch> patches;
-  for (int k = 0; k < 4; ++k) {
-    // A plane with a control point pulled 10^12 away (hostile_geometry_test.cpp): it would take
-    // hundreds of millions of steps, so each one draws on the pool until it is spent.
+  for (int k = 0; k < pulled; ++k) {
     BezierPatch p = test::flat_patch(Vec3(-4 + 0.5 * k, 0, 0), Vec3(8, 0, 0), Vec3(0, 32, 0));
     p.p[5].y = 1.1e12;
     patches.push_back(p);
   }
-  patches.push_back(test::flat_patch(Vec3(-1, 2, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));
-  const Scene scene = test::scene_of(c, patches);
+  patches.push_back(last);
+  return test::scene_of(c, patches);
+}
+
+TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
+  constexpr int kSize = 64;
+  const Scene scene = scene_at_the_bound(4, test::flat_patch(Vec3(-1, 2, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));
   const ScreenScene screen(scene, kSize, kSize);
   const BandLayout layout(kSize, kSize, kSize);
   TracedPort port_one(kSize), port_two(kSize);
@@ -146,16 +151,8 @@ TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesOnTwoThreads) {
 // stores then give each patch the bound one thread gives it, and the same pieces are dropped.
 TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesAcrossBandsOnTwoThreads) {
   constexpr int kSize = 128, kBandLines = 64;
-  Camera c;
-  c.eye = Vec3(0, -0.5, 1.2), c.look_at = Vec3(0, 8, 0), c.up = Vec3(0, 0, 1), c.fov_degrees = 50;
-  std::vector<BezierPatch> patches;
-  for (int k = 0; k < 3; ++k) {
-    BezierPatch p = test::flat_patch(Vec3(-4 + 0.5 * k, 0, 0), Vec3(8, 0, 0), Vec3(0, 32, 0));
-    p.p[5].y = 1.1e12;
-    patches.push_back(p);
-  }
-  patches.push_back(test::flat_patch(Vec3(-3, 2, -2), Vec3(6, 0, 0), Vec3(0, 0, 4)));  // fills both bands
-  const Scene scene = test::scene_of(c, patches);
+  // The last patch fills both bands.
+  const Scene scene = scene_at_the_bound(3, test::flat_patch(Vec3(-3, 2, -2), Vec3(6, 0, 0), Vec3(0, 0, 4)));
   const ScreenScene screen(scene, kSize, kSize);
   const BandLayout layout(kSize, kSize, kBandLines);
   struct Run {
@@ -179,7 +176,7 @@ TEST(ParallelRender, TheWorkBoundDropsTheSamePiecesAcrossBandsOnTwoThreads) {
   run(two, 2);
   ASSERT_GT(one.stats.subdivision.bounded, 0u) << "the scene must reach the bound";
   EXPECT_GT(one.stats.fragments_shaded, 0u);
-  EXPECT_EQ(one.stats.patches, 2u * patches.size());
+  EXPECT_EQ(one.stats.patches, 2u * scene.objects.front().patches.size());
   expect_the_same_counts(one.stats, two.stats);
   EXPECT_EQ(one.stats.patches, two.stats.patches);
   EXPECT_EQ(one.stats.patches_culled, two.stats.patches_culled);

@@ -36,21 +36,6 @@ bool same_bits(const Fragment& a, const Fragment& b) {
   return true;
 }
 
-void expect_same_counts(const SubdivisionCounts& a, const SubdivisionCounts& b) {
-  EXPECT_EQ(a.splits, b.splits);
-  EXPECT_EQ(a.leaves, b.leaves);
-  EXPECT_EQ(a.scanned, b.scanned);
-  EXPECT_EQ(a.culled, b.culled);
-  EXPECT_EQ(a.capped, b.capped);
-  EXPECT_EQ(a.bounded, b.bounded);
-  EXPECT_EQ(a.newton_failures, b.newton_failures);
-  EXPECT_EQ(a.clipped, b.clipped);
-  EXPECT_EQ(a.visits, b.visits);
-  EXPECT_EQ(a.net_evaluations, b.net_evaluations);
-  EXPECT_EQ(a.newton_iterations, b.newton_iterations);
-  EXPECT_EQ(a.ops, b.ops);
-}
-
 // Every patch of the scene in every band of 128 lines, whole and in parts `levels` splits down.
 // Returns how many parts there were in all.
 std::size_t expect_parts_make_the_whole(const std::string& scene_file, SubdivisionEnd end, int levels) {
@@ -78,7 +63,7 @@ std::size_t expect_parts_make_the_whole(const std::string& scene_file, Subdivisi
     for (std::size_t k = 0; k < std::min(whole.fragments.size(), in_parts.fragments.size()); ++k)
       differing += same_bits(whole.fragments[k], in_parts.fragments[k]) ? 0 : 1;
     EXPECT_EQ(differing, 0u) << "band " << band << ": fragments out of order or not the same";
-    expect_same_counts(whole.counts, in_parts.counts);
+    EXPECT_TRUE(whole.counts == in_parts.counts) << "band " << band << ": the counts differ";
   }
   return parts_in_all;
 }

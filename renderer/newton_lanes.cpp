@@ -114,7 +114,7 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
   }
   Lanes at_s = next_s, at_t = next_t, residual = splat(__DBL_MAX__);
   Lanes ds_x = splat(1), ds_y = splat(0), dt_x = splat(0), dt_y = splat(1);
-  Mask derived{}, failed{}, outside{};
+  Mask failed{}, outside{};
   Mask points{}, residuals{}, derivations{}, updates{}, near_tests{};
   Lanes last_iw = splat(1), last_sx = splat(0), last_sy = splat(0);  // at the last point
   bool evaluated = false;
@@ -139,7 +139,6 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
     // d(X/W) = (dX - (X/W) dW) / W
     ds_x = select(active, (qs.x - sx * qs.w) * iw, ds_x), ds_y = select(active, (qs.y - sy * qs.w) * iw, ds_y);
     dt_x = select(active, (qt.x - sx * qt.w) * iw, dt_x), dt_y = select(active, (qt.y - sy * qt.w) * iw, dt_y);
-    derived |= active;
     const Lanes det = ds_x * dt_y - ds_y * dt_x;
     active &= abs(det) > 0;
     count(updates, active);
@@ -171,7 +170,6 @@ void solve_group(const In& in, Net& net, int first, int n, NewtonLanesOut& out) 
     out.end[c] = failed[k] ? LaneEnd::failed : outside[k] ? LaneEnd::outside : LaneEnd::stopped;
     out.s[c] = at_s[k], out.t[c] = at_t[k], out.residual[c] = residual[k];
     out.ds_x[c] = ds_x[k], out.ds_y[c] = ds_y[k], out.dt_x[c] = dt_x[k], out.dt_y[c] = dt_y[k];
-    out.derived[c] = derived[k] != 0;
     out.at_ds_x[c] = at_ds_x[k], out.at_ds_y[c] = at_ds_y[k], out.at_dt_x[c] = at_dt_x[k], out.at_dt_y[c] = at_dt_y[k];
   }
 }

@@ -48,11 +48,10 @@ enum class LaneEnd : std::uint8_t { failed, outside, stopped };
 
 struct NewtonLanesOut {
   // Per centre: how its Newton ended; where it last evaluated the net (s, t), the residual
-  // there and the last step's screen derivatives (ds, dt; `derived` when one was taken).
+  // there and the last step's screen derivatives (ds, dt, which the edge margins use).
   LaneEnd end[kNewtonBatch];
   double s[kNewtonBatch], t[kNewtonBatch], residual[kNewtonBatch];
   double ds_x[kNewtonBatch], ds_y[kNewtonBatch], dt_x[kNewtonBatch], dt_y[kNewtonBatch];
-  bool derived[kNewtonBatch];
   // Of a scanned piece's centres (NewtonLanesIn) only: the screen derivatives at the last point
   // itself, the pixel's own for its footprint.
   double at_ds_x[kNewtonBatch], at_ds_y[kNewtonBatch], at_dt_x[kNewtonBatch], at_dt_y[kNewtonBatch];

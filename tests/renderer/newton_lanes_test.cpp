@@ -91,7 +91,6 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
                            &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
                            &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y})
     EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
-  EXPECT_EQ(a.derived[i], b.derived[j]);
 }
 
 std::uint64_t tally(const NewtonLanesOut& o) { return o.points + o.residuals + o.derivations + o.updates + o.near_tests; }

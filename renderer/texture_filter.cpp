@@ -7,6 +7,7 @@
 
 #include "renderer/int_floor.hpp"
 #include "renderer/lanes.hpp"
+#include "renderer/texture_reconstruction.hpp"
 #include "renderer/texture_rows.hpp"
 
 namespace fb76 {
@@ -62,10 +63,10 @@ struct TexelMap {
   Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
 };
 
-// The reconstruction's weighted sum and sum of weights in two pairs of lanes, each adding every
-// other row's points, added together once, at the end, in a fixed order: the same numbers on
-// every machine and thread.
-struct Sums {
+// The reconstruction's weighted sum and sum of weights at the texture's edges, in the
+// accumulators of renderer/texture_reconstruction.hpp: a point of an even row in pair 0, of an
+// odd row in pair 1, by its column's parity, added together once, at the end, in a fixed order.
+struct EdgeSums {
   lanes::Lanes sum[2]{}, weights[2]{};
   lanes::Mask weighted{};
   void add(int which, lanes::Lanes w, lanes::Lanes texels) {
@@ -73,50 +74,53 @@ struct Sums {
     weights[which] += w;
     lanes::count(weighted, w > 0);
   }
-  Real total() const { return (sum[0][0] + sum[0][1]) + (sum[1][0] + sum[1][1]); }
-  Real total_weight() const { return (weights[0][0] + weights[0][1]) + (weights[1][0] + weights[1][1]); }
+  ReconstructionSums sums() const {
+    ReconstructionSums out;
+    for (int k = 0; k < 4; ++k) out.sum[k] = sum[k / 2][k % 2], out.weights[k] = weights[k / 2][k % 2];
+    out.weighted = lanes::total(weighted);
+    return out;
+  }
 };
 
-// Two points (s, t) of the bilinear reconstruction at once, where no texel they read wraps or
-// is clamped (Texture::inside): Texture::bilinear's numbers, read in place.
-lanes::Lanes bilinear_inside(const Texture& t, lanes::Lanes s, lanes::Lanes tt) {
+// The 8x8 points of renderer/texture_reconstruction.hpp where some of them read texels that wrap
+// or are clamped: two at a time, each by Texture::bilinear.
+ReconstructionSums reconstruction_at_edges(const Texture& t, const TexelMap& m, const Kernel& k) {
   static_assert(lanes::kLanes == 2);
-  const lanes::Lanes x = s - Real(0.5), y = tt - Real(0.5);
-  const int i0 = static_cast<int>(x[0]), i1 = static_cast<int>(x[1]);  // x, y >= 0: their floors
-  const int j0 = static_cast<int>(y[0]), j1 = static_cast<int>(y[1]);
-  const lanes::Lanes ax = x - lanes::Lanes{Real(i0), Real(i1)}, ay = y - lanes::Lanes{Real(j0), Real(j1)};
-  const std::size_t width = static_cast<std::size_t>(t.width());
-  const float* p = t.texels().data() + static_cast<std::size_t>(j0) * width + static_cast<std::size_t>(i0);
-  const float* q = t.texels().data() + static_cast<std::size_t>(j1) * width + static_cast<std::size_t>(i1);
-  const lanes::Lanes c00{p[0], q[0]}, c10{p[1], q[1]}, c01{p[width], q[width]}, c11{p[width + 1], q[width + 1]};
-  return (1 - ay) * ((1 - ax) * c00 + ax * c10) + ay * ((1 - ax) * c01 + ax * c11);
-}
-
-// 8x8 points over the kernel's square, on the bilinear reconstruction, two at a time. When none
-// of them is within half a texel of the texture's edges (most), they are read without wrapping:
-// the same numbers, fewer tests.
-Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
-  constexpr int n = 8;
-  const Real far = k.radius * (1 - Real(1) / n) + Real(1e-6);  // the farthest point's offset, and some rounding
-  const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
-  const bool inside = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et);
-  Sums sums;
-  for (int b = 0; b < n; ++b) {
-    const Real dy = k.radius * (-1 + (2 * b + 1) / Real(n));
-    for (int a = 0; a < n; a += 2) {
-      const lanes::Lanes dx = k.radius * (-1 + lanes::Lanes{Real(2 * a + 1), Real(2 * a + 3)} / Real(n));
+  EdgeSums sums;
+  for (int b = 0; b < kReconstructionPoints; ++b) {
+    const Real dy = reconstruction_offset(k.radius, b);
+    for (int a = 0; a < kReconstructionPoints; a += 2) {
+      const lanes::Lanes dx{reconstruction_offset(k.radius, a), reconstruction_offset(k.radius, a + 1)};
       const lanes::Lanes s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
-      const lanes::Lanes texels =
-          inside ? bilinear_inside(t, s, tt) : lanes::Lanes{t.bilinear(s[0], tt[0]), t.bilinear(s[1], tt[1])};
-      // Every point's weight is positive (at most 7/8 of the radius out); zero would add nothing.
-      sums.add(b % 2, k.weights(dx, lanes::splat(dy)), texels);
+      sums.add(b % 2, k.weights(dx, lanes::splat(dy)), lanes::Lanes{t.bilinear(s[0], tt[0]), t.bilinear(s[1], tt[1])});
     }
   }
-  const std::uint64_t weighted = lanes::total(sums.weighted);
+  return sums.sums();
+}
+
+// The same points where none of them reads past the texture's edges, in lanes.
+ReconstructionSums reconstruction_in_place(const Texture& t, const TexelMap& m, const Kernel& k) {
+  ReconstructionSums sums;
+  integrate_reconstruction({t.texels().data(), t.width(), m.cs, m.ct, m.j00, m.j01, m.j10, m.j11, k.radius, k.pyramid},
+                           sums);
+  return sums;
+}
+
+// 8x8 points over the kernel's square, on the bilinear reconstruction. When none of them is
+// within half a texel of the texture's edges (most), they are read in place, in lanes: the same
+// numbers, fewer tests.
+Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
+  constexpr int n = kReconstructionPoints;
+  const Real far = k.radius * (1 - Real(1) / n) + Real(1e-6);  // the farthest point's offset, and some rounding
+  const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
+  // Every point's weight is positive (at most 7/8 of the radius out); zero would add nothing.
+  const ReconstructionSums sums = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et)
+                                      ? reconstruction_in_place(t, m, k)
+                                      : reconstruction_at_edges(t, m, k);
   // Counted once for the 64 points: each one's position and weight, each weighted one's sample.
   stats.ops += std::uint64_t{n * n} * (kSamplePointOps + ops::compares(k.pyramid ? 1 : 0)) +
-               weighted * kWeightedSampleOps + kNormalizeOps;
-  stats.weighted += weighted;
+               sums.weighted * kWeightedSampleOps + kNormalizeOps;
+  stats.weighted += sums.weighted;
   stats.taps += n * n;
   stats.max_taps = std::max<std::uint64_t>(stats.max_taps, n * n);
   ++stats.magnified;
@@ -206,7 +210,9 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
     const Real dt = j + Real(0.5) - m.ct;
     const ColumnRange columns = under_kernel.of_row(dt);
     const int first = std::max(i0, columns.first), last = std::min(i1, columns.last);
-    const int start = i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
+    // The first lattice point at or after `first` (a division only on a coarser lattice).
+    const int start = stride == 1 ? std::max(i0, first)
+                                  : i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
     if (start <= last) rows.push_back({t.row(j), dt, start, last, start < 0 || last >= t.width()});
   }
   TextureSums sums;

@@ -1,0 +1,87 @@
+// The lanes of renderer/texture_reconstruction.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4
+// with AVX2; renderer/CMakeLists.txt). tests/renderer/texture_reconstruction_test.cpp compares
+// the widths with each other and with the texture's own bilinear reconstruction.
+#include "renderer/texture_reconstruction.hpp"
+
+#include <cstddef>
+
+#include "renderer/avx2_lanes.hpp"
+#include "renderer/lanes.hpp"
+
+namespace fb76 {
+namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
+namespace {
+
+static_assert(kLanes == 2 || kLanes == 4);
+constexpr int kVectors = 4 / kLanes;  // the four accumulators: two vectors of two lanes, or one of four
+
+// The kernel's weights at screen offsets (dx, dy).
+Lanes kernel(const ReconstructionIn& in, Lanes dx, Lanes dy) {
+  const Lanes m = max(abs(dx), abs(dy));
+  if (in.pyramid) return max(splat(0), 1.0 - m);
+  return select(m <= in.radius, splat(1), splat(0));
+}
+
+// The bilinear reconstruction at texel positions (s, t), a lane each, none of whose texels wraps:
+// Texture::bilinear's numbers (s - 1/2 and t - 1/2 are not negative, so truncation floors them).
+Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
+  const Lanes x = s - 0.5, y = t - 0.5;
+  Lanes fx{}, fy{}, c00{}, c10{}, c01{}, c11{};
+  const std::size_t width = static_cast<std::size_t>(in.width);
+  for (int k = 0; k < kLanes; ++k) {
+    const int i = static_cast<int>(x[k]), j = static_cast<int>(y[k]);
+    fx[k] = i, fy[k] = j;
+    const float* p = in.texels + static_cast<std::size_t>(j) * width + static_cast<std::size_t>(i);
+    c00[k] = p[0], c10[k] = p[1], c01[k] = p[width], c11[k] = p[width + 1];
+  }
+  const Lanes ax = x - fx, ay = y - fy;
+  return (1.0 - ay) * ((1.0 - ax) * c00 + ax * c10) + ay * ((1.0 - ax) * c01 + ax * c11);
+}
+
+void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
+  constexpr int n = kReconstructionPoints;
+  Lanes sum[kVectors]{}, weights[kVectors]{};
+  Mask weighted{};
+  // Accumulator p of the four takes the points (a + p % 2, b + p / 2); lane k of vector v is p = v kLanes + k.
+  for (int b = 0; b < n; b += 2)
+    for (int a = 0; a < n; a += 2)
+      for (int v = 0; v < kVectors; ++v) {
+        Lanes dx{}, dy{};
+        for (int k = 0; k < kLanes; ++k) {
+          const int p = v * kLanes + k;
+          dx[k] = reconstruction_offset(in.radius, a + p % 2), dy[k] = reconstruction_offset(in.radius, b + p / 2);
+        }
+        const Lanes s = in.cs + in.j00 * dx + in.j01 * dy, t = in.ct + in.j10 * dx + in.j11 * dy;
+        const Lanes w = kernel(in, dx, dy);
+        sum[v] += w * bilinear(in, s, t);
+        weights[v] += w;
+        count(weighted, w > 0);
+      }
+  for (int v = 0; v < kVectors; ++v)
+    for (int k = 0; k < kLanes; ++k) out.sum[v * kLanes + k] = sum[v][k], out.weights[v * kLanes + k] = weights[v][k];
+  out.weighted = total(weighted);
+}
+
+}  // namespace
+}  // namespace FB76_LANES_NAME(FB76_LANE_WIDTH)
+
+#define FB76_RECONSTRUCTION_AT_WIDTH_(width) integrate_reconstruction_##width
+#define FB76_RECONSTRUCTION_AT_WIDTH(width) FB76_RECONSTRUCTION_AT_WIDTH_(width)
+
+void FB76_RECONSTRUCTION_AT_WIDTH(FB76_LANE_WIDTH)(const ReconstructionIn& in, ReconstructionSums& sums) {
+  lanes::integrate(in, sums);
+}
+
+#if FB76_LANE_WIDTH == 2
+#ifndef FB76_HAVE_AVX2_LANES
+void integrate_reconstruction_4(const ReconstructionIn& in, ReconstructionSums& sums) {
+  integrate_reconstruction_2(in, sums);
+}
+#endif
+
+void integrate_reconstruction(const ReconstructionIn& in, ReconstructionSums& sums) {
+  avx2_lanes_available() ? integrate_reconstruction_4(in, sums) : integrate_reconstruction_2(in, sums);
+}
+#endif
+
+}  // namespace fb76

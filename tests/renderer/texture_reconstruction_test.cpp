@@ -1,0 +1,86 @@
+// The small footprints' integral on the bilinear reconstruction in lanes
+// (renderer/texture_reconstruction.hpp): both widths give the same sums bit for bit, and each
+// accumulator holds exactly what Texture::bilinear's samples at its points, weighted by the
+// kernel and added in the stated order, come to.
+#include "renderer/texture_reconstruction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "renderer/avx2_lanes.hpp"
+#include "renderer/texture.hpp"
+
+namespace fb76 {
+namespace {
+
+constexpr int kSize = 64;
+
+Texture random_texture() {
+  std::vector<float> t(kSize * kSize);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0, 1);
+  for (float& v : t) v = unit(rng);
+  return Texture(kSize, kSize, t);
+}
+
+// Random small footprints well inside the texture: any orientation, up to a few texels a pixel,
+// both kernels.
+std::vector<ReconstructionIn> cases(const Texture& t, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> centre(8, kSize - 8), coefficient(-2.5, 2.5), unit(0, 1);
+  std::vector<ReconstructionIn> out;
+  for (int k = 0; k < 500; ++k) {
+    const bool pyramid = unit(rng) < 0.5;
+    out.push_back({t.texels().data(), kSize, centre(rng), centre(rng), coefficient(rng), coefficient(rng),
+                   coefficient(rng), coefficient(rng), pyramid ? 1.0 : 0.5, pyramid});
+  }
+  return out;
+}
+
+bool same_bits(const ReconstructionSums& a, const ReconstructionSums& b) {
+  return std::memcmp(a.sum, b.sum, sizeof a.sum) == 0 && std::memcmp(a.weights, b.weights, sizeof a.weights) == 0 &&
+         a.weighted == b.weighted;
+}
+
+TEST(TextureReconstruction, BothWidthsGiveTheSameSumsBitForBit) {
+  if (!avx2_lanes_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
+  const Texture t = random_texture();
+  for (const ReconstructionIn& in : cases(t, 3)) {
+    ReconstructionSums two, four;
+    integrate_reconstruction_2(in, two);
+    integrate_reconstruction_4(in, four);
+    ASSERT_TRUE(same_bits(two, four));
+  }
+}
+
+// Point (a, b) into accumulator 2 (b % 2) + a % 2, rows in turn, each row's points in turn,
+// by Texture::bilinear and the kernel's definition, in plain double.
+TEST(TextureReconstruction, EachAccumulatorIsItsPointsSamplesWeightedInOrder) {
+  const Texture t = random_texture();
+  std::uint64_t zero_weights = 0;
+  for (const ReconstructionIn& in : cases(t, 7)) {
+    ReconstructionSums expected;
+    for (int b = 0; b < kReconstructionPoints; ++b)
+      for (int a = 0; a < kReconstructionPoints; ++a) {
+        const double dx = reconstruction_offset(in.radius, a), dy = reconstruction_offset(in.radius, b);
+        const double s = in.cs + in.j00 * dx + in.j01 * dy, tt = in.ct + in.j10 * dx + in.j11 * dy;
+        const double m = std::max(std::abs(dx), std::abs(dy));
+        const double w = in.pyramid ? std::max(0.0, 1 - m) : (m <= in.radius ? 1.0 : 0.0);
+        const int p = 2 * (b % 2) + a % 2;
+        expected.sum[p] += w * t.bilinear(s, tt), expected.weights[p] += w, expected.weighted += w > 0;
+        zero_weights += !(w > 0);
+      }
+    ReconstructionSums lanes;
+    integrate_reconstruction(in, lanes);
+    ASSERT_TRUE(same_bits(lanes, expected)) << lanes.total() << " against " << expected.total();
+  }
+  EXPECT_EQ(zero_weights, 0u);  // every point lies inside the kernel's support
+}
+
+}  // namespace
+}  // namespace fb76

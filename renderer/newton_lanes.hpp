@@ -1,10 +1,9 @@
 // Newton's method at pixel centres, several at once in SIMD lanes (renderer/subdivision.cpp): the
-// centres of a piece the direct scan solves, on its power-basis net; the leaves' starts of the
-// subdivision to pixels, each lane on its own leaf's Bernstein net; and the direct scan's starts,
-// Newton on the bilinear map of a piece's corners. Each lane takes exactly the steps, tests and
-// counts that its centre alone would (the same IEEE operations one by one), so every answer and
-// every count is the same; only the chains of dependent operations of several centres overlap
-// instead of running one after the other.
+// centres of a piece the direct scan solves, on its power-basis net; and the leaves' starts of
+// the subdivision to pixels, each lane on its own leaf's Bernstein net. Each lane takes exactly
+// the steps, tests and counts that its centre alone would (the same IEEE operations one by one),
+// so every answer and every count is the same; only the chains of dependent operations of
+// several centres overlap instead of running one after the other.
 //
 // The lanes are compiled twice from renderer/newton_lanes.cpp: two to a vector for any x86-64
 // (SSE2), and on x86-64 four to a vector with AVX2, chosen when first used if the processor has
@@ -55,36 +54,23 @@ struct NewtonLanesOut {
   // Of a scanned piece's centres (NewtonLanesIn) only: the screen derivatives at the last point
   // itself, the pixel's own for its footprint.
   double at_ds_x[kNewtonBatch], at_ds_y[kNewtonBatch], at_dt_x[kNewtonBatch], at_dt_y[kNewtonBatch];
+  // ... and the step in (s, t) that the last step's derivatives make for a pixel down on screen
+  // (0, 0 where no step was derived): a start for the centre below.
+  double down_s[kNewtonBatch], down_t[kNewtonBatch];
   // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
   // derived, updates made, second square tests.
   std::uint64_t points, residuals, derivations, updates, near_tests;
 };
 
-// The starts of a scanned piece's centres: Newton on the bilinear map of the screen points of its
-// net's corners, from the middle of the square at a row's first centre (first_steps) and from the
-// centre before after it (next_steps), each row's centres in turn, rows side by side in the lanes.
-inline constexpr int kScanSpan = 17;  // centres of a scanned piece each way, at most
-struct BilinearStartsIn {
-  double corner[4][2];  // the corners (0, 0), (0, 1), (1, 0), (1, 1) on screen
-  int x_first, columns, y_first, rows;  // at most kScanSpan each
-  int first_steps, next_steps;
-};
-struct BilinearStartsOut {
-  double s[kScanSpan][kScanSpan], t[kScanSpan][kScanSpan];  // [row][column]
-};
-
 // The build the processor can run (the widest), chosen once.
 void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out);
-void bilinear_starts(const BilinearStartsIn& in, BilinearStartsOut& out);
 
 // Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
 // avx2_lanes_available(), renderer/avx2_lanes.hpp).
 void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_2(const NewtonLeavesIn& in, NewtonLanesOut& out);
-void bilinear_starts_2(const BilinearStartsIn& in, BilinearStartsOut& out);
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out);
-void bilinear_starts_4(const BilinearStartsIn& in, BilinearStartsOut& out);
 
 }  // namespace fb76

@@ -421,7 +421,14 @@ struct ScanAnswer {
   Solve solve;
   Answer answer;
   ScreenJacobian jacobian;
+  Vec2 down;  // the step in (s, t) for a pixel down on screen, about the solution; (0, 0) if unknown
 };
+
+// J^-1 (0, 1) for the screen derivatives J = (ds dt), or (0, 0).
+Vec2 pixel_down(const ScreenJacobian& j) {
+  const Real det = j.ds.x * j.dt.y - j.ds.y * j.dt.x;
+  return abs(det) > 0 ? Vec2(-j.dt.x, j.ds.x) / det : Vec2(0);
+}
 
 // solve_centre on a scanned piece (no folds) for each of `n` centres, one after the other.
 [[maybe_unused]] void solve_one_by_one(PowerNet& net, const ScanStart* in, int n, ScanAnswer* out, SubdivisionCounts& counts) {
@@ -429,6 +436,7 @@ struct ScanAnswer {
     ScanAnswer& o = out[k];
     o.solve = solve_centre(net, in[k].c, in[k].start, false, o.answer.st.x, o.answer.st.y, o.answer.eye_depth,
                            counts, &o.jacobian);
+    if (o.solve == Solve::inside) o.down = pixel_down(o.jacobian);
   }
 }
 
@@ -473,6 +481,7 @@ class ScanLanes {
       if (a.solve != Solve::inside) continue;
       a.answer.eye_depth = net_.depth(at);
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
+      a.down = Vec2(o.down_s[k], o.down_t[k]);
     }
   }
 
@@ -532,9 +541,16 @@ constexpr FloatOps kScannableOps = ops::compares(33) + FloatOps{.add = 1, .mul =
                                    FloatOps{.add = 13, .mul = 2} + 24 * FloatOps{.add = 5, .mul = 5};
 // A step of the bilinear map's Newton: its point, two derivatives, the determinant, the update.
 constexpr FloatOps kBilinearStepOps{.add = 22, .mul = 22, .div = 2};
-// Of the reach: at four corners two derivatives (8 sums, 8 products), the determinant, two
-// lengths (a square root each) and two divisions, and the maxima.
-constexpr FloatOps kReachOps = 4 * FloatOps{.add = 14, .mul = 16, .div = 2, .sqrt = 2} + ops::compares(8);
+// Of the corners' hull: the box (six compares a coordinate), six lines' normals (two
+// differences), the other corners' sides (two differences, a dot product, two compares each),
+// and at most twelve edges' widenings (two sums, a product). Of a centre's test: the box, and
+// at most twelve edges (two differences, a dot product, a compare).
+constexpr FloatOps kHullOps = ops::compares(12) +
+                              6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2))) +
+                              12 * FloatOps{.add = 2, .mul = 1};
+constexpr FloatOps kHullTestOps = ops::compares(4) + 12 * (FloatOps{.add = 3, .mul = 2} + ops::compares(1));
+// Of a solved centre's start for the one below it: the sum.
+constexpr FloatOps kPixelDownOps{.add = 2};
 // Of a scanned fragment's corners: the two columns of J, its determinant and four corners.
 constexpr FloatOps kScannedCornersOps = FloatOps{.add = 1, .mul = 2, .div = 4} + 4 * FloatOps{.add = 6, .mul = 4, .div = 2};
 
@@ -880,93 +896,110 @@ class Subdivider {
     return st;
   }
 
-  // How far outside the unit square the bilinear preimage of a centre the piece covers can lie,
-  // in s and in t: the image is within `flatness` of the bilinear map each way (so within
-  // sqrt(2) flatness: the difference of a polynomial image and the bilinear map has the control
-  // points' differences for its own, whose hull holds it; under perspective W's spread of at most
-  // 1/16 keeps the rational image close to that), and a screen distance r
-  // moves the preimage by up to r |dt| / |det| in s (the inverse's row); taken at the corner where
-  // that is largest, with a hundredth of a pixel for the rounding, and doubled for the map's
-  // curvature between corners.
-  static Vec2 bilinear_reach(const std::array<Vec2, 16>& s, Real flatness) {
-    const Real r = 2 * Real(1.4143) * (flatness + Real(0.01));
-    Vec2 reach(0);
-    for (const Vec2 st : {Vec2(0, 0), Vec2(0, 1), Vec2(1, 0), Vec2(1, 1)}) {
-      const Vec2 ds = (1 - st.y) * (s[12] - s[0]) + st.y * (s[15] - s[3]);
-      const Vec2 dt = (1 - st.x) * (s[3] - s[0]) + st.x * (s[15] - s[12]);
-      const Real det = abs(ds.x * dt.y - ds.y * dt.x);
-      reach.x = std::max(reach.x, r * length(dt) / det);
-      reach.y = std::max(reach.y, r * length(ds) / det);
-    }
-    return reach;
-  }
-
-  // Every centre's start: its preimage under the bilinear map (bilinear_preimage), from the middle
-  // at a row's first centre and from the centre before after it.
-#ifndef FB76_ARITH
-  // In double, rows side by side in SIMD lanes (renderer/newton_lanes.hpp): the same steps.
-  class BilinearStarts {
+  // Where a scanned piece's image can lie: within `widen` pixels each way (an L-infinity ball)
+  // of the convex hull of its corners. Every point of the image, a rational Bezier patch with
+  // positive weights (W > 0 on every visited piece), is a convex combination of the screen
+  // points of the net's control points; each of those lies within `flatness` each way of the
+  // bilinear map of the corners at its own parameters (what scannable() measured), and every
+  // point of that map is a convex combination of the corners. So a centre outside the widened
+  // hull, `flatness` and a hundredth of a pixel for the rounding, is no point of the piece.
+  class CornerHull {
    public:
-    BilinearStarts(const std::array<Vec2, 16>& screen, const CentreRange& r) {
-      BilinearStartsIn in{{}, r.x_first, r.x_last - r.x_first + 1, r.y_first, r.y_last - r.y_first + 1,
-                          kBilinearSteps, kBilinearStepsOnTheRow};
-      const std::array<Vec2, 4> corners = {screen[0], screen[3], screen[12], screen[15]};
-      for (int k = 0; k < 4; ++k) in.corner[k][0] = corners[k].x, in.corner[k][1] = corners[k].y;
-      bilinear_starts(in, grid_);
-    }
-    Vec2 at(int column, int row) const { return Vec2(grid_.s[row][column], grid_.t[row][column]); }
-
-   private:
-    BilinearStartsOut grid_;
-  };
-#else
-  class BilinearStarts {
-   public:
-    BilinearStarts(const std::array<Vec2, 16>& screen, const CentreRange& r) {
-      for (int y = r.y_first; y <= r.y_last; ++y) {
-        Vec2 start(0.5, 0.5);
-        for (int x = r.x_first; x <= r.x_last; ++x) {
-          const int steps = x == r.x_first ? kBilinearSteps : kBilinearStepsOnTheRow;
-          grid_[y - r.y_first][x - r.x_first] = start = bilinear_preimage(screen, Vec2(x + 0.5, y + 0.5), start, steps);
-        }
+    CornerHull(const std::array<Vec2, 16>& s, Real widen) : widen_(widen) {
+      const std::array<Vec2, 4> p = {s[0], s[3], s[15], s[12]};
+      lo_ = hi_ = p[0];
+      for (const Vec2 q : p) {
+        lo_ = Vec2(std::min(lo_.x, q.x), std::min(lo_.y, q.y));
+        hi_ = Vec2(std::max(hi_.x, q.x), std::max(hi_.y, q.y));
       }
+      // The hull's edges are among the six lines through two corners: those with the other two
+      // on one side (or on the line), each kept with its normal pointing away from them.
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const Vec2 n(p[i].y - p[j].y, p[j].x - p[i].x);
+          if (!(n.x != 0 || n.y != 0)) continue;
+          Real below = 0, above = 0;  // the other corners' least and greatest n . (q - p[i])
+          for (int k = 0; k < 4; ++k) {
+            if (k == i || k == j) continue;
+            const Real d = dot(n, p[k] - p[i]);
+            below = std::min(below, d), above = std::max(above, d);
+          }
+          if (above <= 0) edges_[edges_n_++] = Edge{n, p[i], widen * (abs(n.x) + abs(n.y))};
+          if (below >= 0) edges_[edges_n_++] = Edge{-n, p[i], widen * (abs(n.x) + abs(n.y))};
+        }
     }
-    Vec2 at(int column, int row) const { return grid_[row][column]; }
+    bool holds(Vec2 c) const {
+      if (c.x < lo_.x - widen_ || c.x > hi_.x + widen_ || c.y < lo_.y - widen_ || c.y > hi_.y + widen_) return false;
+      for (int e = 0; e < edges_n_; ++e)
+        if (dot(edges_[e].normal, c - edges_[e].point) > edges_[e].reach) return false;
+      return true;
+    }
 
    private:
-    std::array<std::array<Vec2, kScanSpan>, kScanSpan> grid_;
+    struct Edge {
+      Vec2 normal, point;
+      Real reach;  // how far past the edge the widening reaches, along the normal (unnormalized)
+    };
+    Real widen_;
+    Vec2 lo_, hi_;
+    std::array<Edge, 12> edges_;
+    int edges_n_ = 0;
   };
-#endif
-  static_assert(kScanSize + 1 <= kScanSpan, "a scanned piece's centres fit the starts' grid");
 
-  static bool in_square(Vec2 st, Vec2 reach) {
-    return st.x >= -reach.x && st.x <= 1 + reach.x && st.y >= -reach.y && st.y <= 1 + reach.y;
-  }
+
+  // Where a column's centre was solved on the row before, and the start that gives its
+  // neighbour below: the solution plus the step that the surface's derivatives there make for a
+  // pixel down (a first-order guess, far closer than the bilinear map's).
+  struct Above {
+    int row = std::numeric_limits<int>::min();
+    Vec2 start;
+  };
 
   void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen, Real flatness) {
-    const auto [x_first, x_last, y_first, y_last] = centres;
-    counts_.ops += kCentreRangeOps + kReachOps + PowerNet::kConversionOps;
-    const Vec2 reach = bilinear_reach(screen, flatness);
+    // Named one by one, not bound as a structure: the lambda below uses x_first.
+    const int x_first = centres.x_first, x_last = centres.x_last, y_first = centres.y_first, y_last = centres.y_last;
+    counts_.ops += kCentreRangeOps + kHullOps + PowerNet::kConversionOps;
+    const CornerHull hull(screen, flatness + Real(0.01));
     PowerNet net(piece.net);
     ScanLanes lanes(net);
     // Solved kNewtonBatch centres at a time, then emitted in scan order.
     std::array<ScanStart, kNewtonBatch> batch;
     std::array<ScanAnswer, kNewtonBatch> answers;
+    std::array<Above, kScanSize + 1> above;  // a piece under kScanSize pixels across has at most this many columns
     int n = 0;
     flush_leaves();  // the leaves before this piece go out first
     const auto solve_batch = [&] {
       lanes.solve(batch.data(), n, answers.data(), counts_);
-      for (int k = 0; k < n; ++k) emit_if_covered(piece, batch[k], answers[k]);
+      for (int k = 0; k < n; ++k) {
+        emit_if_covered(piece, batch[k], answers[k]);
+        const ScanAnswer& a = answers[k];
+        if (a.solve != Solve::inside || a.down == Vec2(0)) continue;
+        counts_.ops += kPixelDownOps;
+        above[batch[k].x - x_first] = Above{batch[k].y, a.answer.st + a.down};
+      }
       n = 0;
     };
-    const BilinearStarts starts(screen, centres);
+    // The hull test is counted once for all the box's centres.
+    counts_.ops += std::uint64_t(y_last - y_first + 1) * std::uint64_t(x_last - x_first + 1) * kHullTestOps;
     for (int y = y_first; y <= y_last; ++y) {
+      Vec2 bilinear_start;
+      int bilinear_x = x_first - 2;  // the column whose bilinear start that is
       for (int x = x_first; x <= x_last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
-        const int steps = x == x_first ? kBilinearSteps : kBilinearStepsOnTheRow;
-        const Vec2 start = starts.at(x - x_first, y - y_first);
-        counts_.ops += steps * kBilinearStepOps + kSquareTestOps;
-        if (!in_square(start, reach)) continue;  // no point of the piece comes near c
+        if (!hull.holds(c)) continue;  // no point of the piece comes near c
+        // Newton starts from the centre above where it was solved in this piece; else from the
+        // centre's preimage under the bilinear map, found from the centre before's if it has one.
+        const Above& up = above[x - x_first];
+        Vec2 start;
+        if (up.row == y - 1) {
+          start = up.start;
+        } else {
+          const bool after = bilinear_x == x - 1;
+          const int steps = after ? kBilinearStepsOnTheRow : kBilinearSteps;
+          counts_.ops += steps * kBilinearStepOps;
+          start = bilinear_start = bilinear_preimage(screen, c, after ? bilinear_start : Vec2(0.5, 0.5), steps);
+          bilinear_x = x;
+        }
         batch[n++] = ScanStart{c, start, x, y};
         if (n == kNewtonBatch) solve_batch();
       }

@@ -89,7 +89,8 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
   EXPECT_EQ(a.end[i], b.end[j]);
   for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
                            &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
-                           &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y})
+                           &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,
+                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t})
     EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
 }
 
@@ -128,10 +129,17 @@ void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut&
   screen_point(in, k, o.s[k], o.t[k] + h, x1, y1);
   EXPECT_NEAR(o.at_dt_x[k], (x1 - x0) / (2 * h), 1e-6);
   EXPECT_NEAR(o.at_dt_y[k], (y1 - y0) / (2 * h), 1e-6);
+  // The start it gives the centre below: the last step's derivatives take it a pixel down.
+  if (o.derivations > 0 && (o.down_s[k] != 0 || o.down_t[k] != 0)) {
+    EXPECT_NEAR(o.ds_x[k] * o.down_s[k] + o.dt_x[k] * o.down_t[k], 0, 1e-12);
+    EXPECT_NEAR(o.ds_y[k] * o.down_s[k] + o.dt_y[k] * o.down_t[k], 1, 1e-12);
+  }
 }
 void expect_footprint_derivatives(const NewtonLeavesIn&, const NewtonLanesOut& o, int k) {
   EXPECT_EQ(o.at_ds_x[k], 0.0);
   EXPECT_EQ(o.at_dt_y[k], 0.0);
+  EXPECT_EQ(o.down_s[k], 0.0);
+  EXPECT_EQ(o.down_t[k], 0.0);
 }
 
 NewtonLanesIn pieces(std::mt19937& rng, int n) {
@@ -221,42 +229,6 @@ TEST(NewtonLanes, AFoldingLeafGoesOnWhereAFlatOneStops) {
     differ += flat.end[0] != folding.end[0] || flat.points != folding.points;
   }
   EXPECT_GT(differ, 0);
-}
-
-// A piece's corners on screen about 12 pixels across, nearly a parallelogram, and its centres.
-BilinearStartsIn corners(std::mt19937& rng) {
-  std::uniform_real_distribution<double> small(-0.7, 0.7), size(1, kScanSpan);
-  BilinearStartsIn in{};
-  const double x0 = 100.3 + small(rng), y0 = 50.6 + small(rng);
-  const double c[4][2] = {{x0, y0}, {x0 + 2 + small(rng), y0 + 11 + small(rng)},
-                          {x0 + 12 + small(rng), y0 - 1 + small(rng)}, {x0 + 14 + small(rng), y0 + 10 + small(rng)}};
-  for (int k = 0; k < 4; ++k) in.corner[k][0] = c[k][0], in.corner[k][1] = c[k][1];
-  in.x_first = 99, in.y_first = 49, in.columns = static_cast<int>(size(rng)), in.rows = static_cast<int>(size(rng));
-  in.first_steps = 4, in.next_steps = 2;
-  return in;
-}
-
-// The starts are the centres' preimages under the bilinear map of the corners, to far under a
-// pixel, and the same at either width.
-TEST(NewtonLanes, BilinearStartsArePreimagesAtEitherWidth) {
-  std::mt19937 rng(3);
-  for (int trial = 0; trial < 300; ++trial) {
-    const BilinearStartsIn in = corners(rng);
-    BilinearStartsOut two{}, four{};
-    bilinear_starts_2(in, two);
-    bilinear_starts_4(in, four);
-    for (int row = 0; row < in.rows; ++row)
-      for (int column = 0; column < in.columns; ++column) {
-        const double s = two.s[row][column], t = two.t[row][column];
-        EXPECT_EQ(std::memcmp(&s, &four.s[row][column], sizeof s), 0);
-        EXPECT_EQ(std::memcmp(&t, &four.t[row][column], sizeof t), 0);
-        double p[2];
-        for (int c = 0; c < 2; ++c)
-          p[c] = (1 - s) * ((1 - t) * in.corner[0][c] + t * in.corner[1][c]) + s * ((1 - t) * in.corner[2][c] + t * in.corner[3][c]);
-        EXPECT_NEAR(p[0], in.x_first + column + 0.5, 1e-6) << "row " << row << " column " << column;
-        EXPECT_NEAR(p[1], in.y_first + row + 0.5, 1e-6) << "row " << row << " column " << column;
-      }
-  }
 }
 
 // A start where W is not positive fails at once, as solve_centre's does, and is counted once.

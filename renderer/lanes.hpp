@@ -24,6 +24,9 @@ using Mask = std::int64_t __attribute__((vector_size(8 * FB76_LANE_WIDTH)));
 
 inline Lanes splat(double x) { return Lanes{} + x; }
 
+// All the lanes written to p[0 .. kLanes) at once (one unaligned store).
+inline void store(double* p, Lanes v) { __builtin_memcpy(p, &v, sizeof v); }
+
 inline Lanes abs(Lanes x) {
   constexpr std::int64_t kMagnitude = ~(std::int64_t{1} << 63);  // every bit but the sign
   return reinterpret_cast<Lanes>(reinterpret_cast<Mask>(x) & kMagnitude);

@@ -176,14 +176,16 @@ class LaneGroup {
     }
     out.points += total(points_), out.residuals += total(residuals_), out.derivations += total(derivations_);
     out.updates += total(updates_), out.near_tests += total(near_tests_);
-    for (int k = 0; k < n_; ++k) {
-      const int c = first_ + k;
-      out.end[c] = failed_[k] ? LaneEnd::failed : outside_[k] ? LaneEnd::outside : LaneEnd::stopped;
-      out.s[c] = at_s_[k], out.t[c] = at_t_[k], out.residual[c] = residual_[k];
-      out.ds_x[c] = ds_x_[k], out.ds_y[c] = ds_y_[k], out.dt_x[c] = dt_x_[k], out.dt_y[c] = dt_y_[k];
-      out.at_ds_x[c] = at_ds_x[k], out.at_ds_y[c] = at_ds_y[k], out.at_dt_x[c] = at_dt_x[k], out.at_dt_y[c] = at_dt_y[k];
-      out.down_s[c] = down_s[k], out.down_t[c] = down_t[k];
-    }
+    for (int k = 0; k < n_; ++k)
+      out.end[first_ + k] = failed_[k] ? LaneEnd::failed : outside_[k] ? LaneEnd::outside : LaneEnd::stopped;
+    // Whole vectors (the batch is whole vectors long): a lane past the group's centres holds
+    // numbers nobody reads.
+    const int c = first_;
+    store(out.s + c, at_s_), store(out.t + c, at_t_), store(out.residual + c, residual_);
+    store(out.ds_x + c, ds_x_), store(out.ds_y + c, ds_y_), store(out.dt_x + c, dt_x_), store(out.dt_y + c, dt_y_);
+    store(out.at_ds_x + c, at_ds_x), store(out.at_ds_y + c, at_ds_y);
+    store(out.at_dt_x + c, at_dt_x), store(out.at_dt_y + c, at_dt_y);
+    store(out.down_s + c, down_s), store(out.down_t + c, down_t);
   }
 
  private:

@@ -524,14 +524,12 @@ constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 1
 
 // The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
 // bilinear map of their corners, whose W varies by at most kScanWSpread (the image is then that
-// of the projected net to well under a pixel). Half a pixel: the bilinear map's preimage of a
-// centre is then a start from which Newton on the piece's own net reaches it in a few steps
-// (1/8 until the fragments' footprints were taken at their solutions rather than where Newton
-// last stepped, which tied the textured pictures to the start).
+// of the projected net to well under a pixel). Half a pixel: the map of the corners then puts a
+// centre close enough to its preimage for Newton on the piece's own net to reach it in a few
+// steps (1/8 until the fragments' footprints were taken at their solutions rather than where
+// Newton last stepped, which tied the textured pictures to the start).
 constexpr Real kScanFlat = 0.5;
 constexpr Real kScanWSpread = 1.0 / 16;
-constexpr int kBilinearSteps = 4;          // from the middle
-constexpr int kBilinearStepsOnTheRow = 2;  // from the centre before
 // Of the test: W's spread (16 points, two compares each, a difference, a product, a compare); the
 // flatness (16 bilinear points, each 8 products and 6 sums, 2 differences and 2 compares); the
 // mean directions and their cross product; 24 edges, each its differences, two crosses, a product
@@ -539,8 +537,10 @@ constexpr int kBilinearStepsOnTheRow = 2;  // from the centre before
 constexpr FloatOps kScannableOps = ops::compares(33) + FloatOps{.add = 1, .mul = 1} +
                                    16 * (FloatOps{.add = 8, .mul = 8} + ops::compares(2)) +
                                    FloatOps{.add = 13, .mul = 2} + 24 * FloatOps{.add = 5, .mul = 5};
-// A step of the bilinear map's Newton: its point, two derivatives, the determinant, the update.
-constexpr FloatOps kBilinearStepOps{.add = 22, .mul = 22, .div = 2};
+// Of the affine start: the middle and the two mean directions (each three sums and a halving a
+// coordinate), the determinant and the inverse; of a centre's start, its offset and the map.
+constexpr FloatOps kAffineStartOps = 3 * FloatOps{.add = 6, .mul = 2} + FloatOps{.add = 1, .mul = 2, .div = 4};
+constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
 // Of the corners' hull: the box (six compares a coordinate), six lines' normals (two
 // differences), the other corners' sides (two differences, a dot product, two compares each),
 // and at most twelve edges' widenings (two sums, a product). Of a centre's test: the box, and
@@ -882,19 +882,27 @@ class Subdivider {
     return (1 - st.x) * ((1 - st.y) * s[0] + st.y * s[3]) + st.x * ((1 - st.y) * s[12] + st.y * s[15]);
   }
 
-  // Where the bilinear map of the corners puts the centre c: Newton on that map from `st` (the
-  // middle, or the preimage of the centre before on the same row, a pixel away).
-  static Vec2 bilinear_preimage(const std::array<Vec2, 16>& s, Vec2 c, Vec2 st, int steps) {
-    for (int step = 0; step < steps; ++step) {
-      const Vec2 f = bilinear(s, st) - c;
-      const Vec2 ds = (1 - st.y) * (s[12] - s[0]) + st.y * (s[15] - s[3]);
-      const Vec2 dt = (1 - st.x) * (s[3] - s[0]) + st.x * (s[15] - s[12]);
-      const Real det = ds.x * dt.y - ds.y * dt.x;
-      if (!(abs(det) > 0)) break;
-      st -= Vec2(f.x * dt.y - f.y * dt.x, ds.x * f.y - ds.y * f.x) / det;
+  // A centre's start where no neighbour gives one: the affine map that the bilinear map of the
+  // corners has at the middle of the square (its point and derivatives there), inverted. Newton on
+  // the net then takes about as many steps as from the bilinear map's own preimage, which cost a
+  // few Newton steps on that map for each centre.
+  class AffineStart {
+   public:
+    explicit AffineStart(const std::array<Vec2, 16>& s)
+        : middle_((s[0] + s[3] + s[12] + s[15]) * Real(0.25)) {
+      const Vec2 ds = ((s[12] + s[15]) - (s[0] + s[3])) * Real(0.5), dt = ((s[3] + s[15]) - (s[0] + s[12])) * Real(0.5);
+      const Real det = ds.x * dt.y - ds.y * dt.x;  // not zero: the piece cannot fold
+      inverse_ = {dt.y / det, -dt.x / det, -ds.y / det, ds.x / det};
     }
-    return st;
-  }
+    Vec2 at(Vec2 c) const {
+      const Vec2 d = c - middle_;
+      return Vec2(Real(0.5) + inverse_[0] * d.x + inverse_[1] * d.y, Real(0.5) + inverse_[2] * d.x + inverse_[3] * d.y);
+    }
+
+   private:
+    Vec2 middle_;
+    std::array<Real, 4> inverse_;
+  };
 
   // Where a scanned piece's image can lie: within `widen` pixels each way (an L-infinity ball)
   // of the convex hull of its corners. Every point of the image, a rational Bezier patch with
@@ -958,8 +966,9 @@ class Subdivider {
   void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen, Real flatness) {
     // Named one by one, not bound as a structure: the lambda below uses x_first.
     const int x_first = centres.x_first, x_last = centres.x_last, y_first = centres.y_first, y_last = centres.y_last;
-    counts_.ops += kCentreRangeOps + kHullOps + PowerNet::kConversionOps;
+    counts_.ops += kCentreRangeOps + kHullOps + kAffineStartOps + PowerNet::kConversionOps;
     const CornerHull hull(screen, flatness + Real(0.01));
+    const AffineStart affine(screen);
     PowerNet net(piece.net);
     ScanLanes lanes(net);
     // Solved kNewtonBatch centres at a time, then emitted in scan order.
@@ -982,25 +991,15 @@ class Subdivider {
     // The hull test is counted once for all the box's centres.
     counts_.ops += std::uint64_t(y_last - y_first + 1) * std::uint64_t(x_last - x_first + 1) * kHullTestOps;
     for (int y = y_first; y <= y_last; ++y) {
-      Vec2 bilinear_start;
-      int bilinear_x = x_first - 2;  // the column whose bilinear start that is
       for (int x = x_first; x <= x_last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
         if (!hull.holds(c)) continue;  // no point of the piece comes near c
-        // Newton starts from the centre above where it was solved in this piece; else from the
-        // centre's preimage under the bilinear map, found from the centre before's if it has one.
+        // Newton starts from the centre above where it was solved in this piece, else from the
+        // affine map at the middle.
         const Above& up = above[x - x_first];
-        Vec2 start;
-        if (up.row == y - 1) {
-          start = up.start;
-        } else {
-          const bool after = bilinear_x == x - 1;
-          const int steps = after ? kBilinearStepsOnTheRow : kBilinearSteps;
-          counts_.ops += steps * kBilinearStepOps;
-          start = bilinear_start = bilinear_preimage(screen, c, after ? bilinear_start : Vec2(0.5, 0.5), steps);
-          bilinear_x = x;
-        }
-        batch[n++] = ScanStart{c, start, x, y};
+        const bool warm = up.row == y - 1;
+        if (!warm) counts_.ops += kAffineStepOps;
+        batch[n++] = ScanStart{c, warm ? up.start : affine.at(c), x, y};
         if (n == kNewtonBatch) solve_batch();
       }
     }

@@ -543,12 +543,14 @@ constexpr FloatOps kAffineStartOps = 3 * FloatOps{.add = 6, .mul = 2} + FloatOps
 constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
 // Of the corners' hull: the box (six compares a coordinate), six lines' normals (two
 // differences), the other corners' sides (two differences, a dot product, two compares each),
-// and at most twelve edges' widenings (two sums, a product). Of a centre's test: the box, and
-// at most twelve edges (two differences, a dot product, a compare).
+// and at most twelve edges' widenings (two sums, a product). Of a row: the box's two tests and
+// bounds, and for each edge (four on a convex quadrilateral) its bound on x (three sums, two
+// products, a division) and a compare; the conversions to columns.
 constexpr FloatOps kHullOps = ops::compares(12) +
                               6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2))) +
                               12 * FloatOps{.add = 2, .mul = 1};
-constexpr FloatOps kHullTestOps = ops::compares(4) + 12 * (FloatOps{.add = 3, .mul = 2} + ops::compares(1));
+constexpr FloatOps kHullRowOps = ops::compares(6) + 4 * (FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2)) +
+                                 ops::compares(3);
 // Of a solved centre's start for the one below it: the sum.
 constexpr FloatOps kPixelDownOps{.add = 2};
 // Of a scanned fragment's corners: the two columns of J, its determinant and four corners.
@@ -936,11 +938,25 @@ class Subdivider {
           if (below >= 0) edges_[edges_n_++] = Edge{-n, p[i], widen * (abs(n.x) + abs(n.y))};
         }
     }
-    bool holds(Vec2 c) const {
-      if (c.x < lo_.x - widen_ || c.x > hi_.x + widen_ || c.y < lo_.y - widen_ || c.y > hi_.y + widen_) return false;
-      for (int e = 0; e < edges_n_; ++e)
-        if (dot(edges_[e].normal, c - edges_[e].point) > edges_[e].reach) return false;
-      return true;
+    // The columns first .. last of [x_first, x_last] whose centres on the row at height cy it
+    // holds: on that row each edge bounds the centres' x from one side.
+    struct Columns {
+      int first, last;
+    };
+    Columns row(Real cy, int x_first, int x_last) const {
+      if (cy < lo_.y - widen_ || cy > hi_.y + widen_) return {x_first, x_first - 1};
+      // Within a column of the box's: the bounds may be huge where an edge is nearly level.
+      Real lo = std::max(lo_.x - widen_, Real(x_first) - 1), hi = std::min(hi_.x + widen_, Real(x_last) + 2);
+      for (int e = 0; e < edges_n_; ++e) {
+        // normal . (c - point) <= reach, for c = (x, cy): normal.x x <= b.
+        const Edge& g = edges_[e];
+        const Real b = g.reach - g.normal.y * (cy - g.point.y) + g.normal.x * g.point.x;
+        if (g.normal.x > 0) hi = std::min(hi, b / g.normal.x);
+        else if (g.normal.x < 0) lo = std::max(lo, b / g.normal.x);
+        else if (b < 0) return {x_first, x_first - 1};
+      }
+      if (!(lo <= hi)) return {x_first, x_first - 1};
+      return {std::max(x_first, first_centre(lo)), std::min(x_last, last_centre(hi))};
     }
 
    private:
@@ -988,12 +1004,13 @@ class Subdivider {
       }
       n = 0;
     };
-    // The hull test is counted once for all the box's centres.
-    counts_.ops += std::uint64_t(y_last - y_first + 1) * std::uint64_t(x_last - x_first + 1) * kHullTestOps;
+    // The hull's rows are counted once for all of them.
+    counts_.ops += std::uint64_t(y_last - y_first + 1) * kHullRowOps;
     for (int y = y_first; y <= y_last; ++y) {
-      for (int x = x_first; x <= x_last; ++x) {
+      // Of the other centres no point of the piece comes near.
+      const CornerHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);
+      for (int x = near.first; x <= near.last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
-        if (!hull.holds(c)) continue;  // no point of the piece comes near c
         // Newton starts from the centre above where it was solved in this piece, else from the
         // affine map at the middle.
         const Above& up = above[x - x_first];

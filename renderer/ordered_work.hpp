@@ -16,6 +16,11 @@
 
 namespace fb76 {
 
+// Works made ahead of the one in use, at most, per thread: room for the helpers to go on while
+// the caller stores a band's large patch, made in parts (4 until 2026-12-23: the close-up on two
+// threads took 1.1 times as long).
+inline constexpr std::size_t kWorksAheadPerThread = 16;
+
 namespace ordered_work_detail {
 
 // What the caller and the helpers share, under `mutex`.
@@ -90,20 +95,19 @@ class OrderedCrew {
   std::vector<std::unique_ptr<Work>>& spare_;
 };
 
-// Runs make(i, work) for every i in [0, count) on `threads` threads, the caller's among them,
-// and use(i, work, crew) on the calling thread in the order of i, each as soon as its work is
-// made. At most 4 x threads works are made ahead of the one in use. The helpers make the works
-// in turn, and take the items of a job the caller shares out (crew.for_each) before any further
-// work; they live until the last work is used, so a job may come with it. The caller, rather
-// than wait for the work it needs next, makes a later one itself. (Its use of the works, the
-// band's stores, which no other thread can do, may then wait for it: the works should be short,
-// and the band renderer shares a large patch out in parts for that.) `use` may keep the work
-// (by moving it out) until it hands it back through the crew; a work it leaves goes back at
-// once. Works handed back go to `spare` (the caller's, kept from call to call) for a later make,
-// which gets them after work.reset(): the works' buffers keep their room, so the bands and
-// pictures of a run do not grow (and copy, and fault in) new ones for every patch.
-// What make throws is thrown by the caller when it reaches that work; what use throws stops the
-// others after the work they are making.
+// Runs make(i, work) for every i in [0, count) on `threads` threads, the caller's among them, and
+// use(i, work, crew) on the calling thread in the order of i, each as soon as its work is made. At
+// most kWorksAheadPerThread x threads works are made ahead of the one in use. The helpers make the
+// works in turn, and take the items of a job the caller shares out (crew.for_each) before any
+// further work; they live until the last work is used, so a job may come with it. The caller,
+// rather than wait for the work it needs next, makes a later one itself. (Its use of the works, the
+// band's stores, which no other thread can do, may then wait for it: the works should be short, and
+// the band renderer shares a large patch out in parts for that.) `use` may keep the work (by moving
+// it out) until it hands it back through the crew; a work it leaves goes back at once. Works handed
+// back go to `spare` (the caller's, kept from call to call) for a later make, which gets them after
+// work.reset(): the works' buffers keep their room, so the bands and pictures of a run do not grow
+// (and copy, and fault in) new ones for every patch. What make throws is thrown by the caller when
+// it reaches that work; what use throws stops the others after the work they are making.
 template <class Work, class Make, class Use>
 void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Make& make, const Use& use,
                                    std::vector<std::unique_ptr<Work>>& spare) {
@@ -113,7 +117,7 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     bool ready = false;
   };
   std::vector<Slot> slots(count);
-  const std::size_t ahead = 4 * static_cast<std::size_t>(threads);
+  const std::size_t ahead = kWorksAheadPerThread * threads;
   ordered_work_detail::Shared s;
   const OrderedCrew<Work> crew(s, spare);
 

@@ -1,6 +1,7 @@
 // Work made on several threads and used in order on the calling one (renderer/ordered_work.hpp):
 // every work used once, in order, on the caller, with what was made for it; never more than
-// 4 x threads made ahead of the one in use; what make throws thrown where that work is reached.
+// kWorksAheadPerThread x threads made ahead of the one in use; what make throws thrown where
+// that work is reached.
 #include "renderer/ordered_work.hpp"
 
 #include <gtest/gtest.h>
@@ -45,14 +46,14 @@ TEST(OrderedWork, EachWorkIsUsedOnceInOrderOnTheCallerWithWhatWasMadeForIt) {
           spare);
       ASSERT_EQ(used.size(), count) << threads << " threads";
       for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(used[i], i);
-      EXPECT_LE(most_ahead, 4 * threads + 1) << threads << " threads, " << count << " works";
-      EXPECT_LE(spare.size(), 4 * threads + 2) << "the works are handed back and made again";
+      EXPECT_LE(most_ahead, kWorksAheadPerThread * threads + 1) << threads << " threads, " << count << " works";
+      EXPECT_LE(spare.size(), kWorksAheadPerThread * threads + 2) << "the works are handed back and made again";
     }
 }
 
 // The helpers slow, the caller quick: while it waits for work i, which a helper is making, the
 // caller makes the later works itself (all but the few the helpers hold), never further ahead of
-// the one it needs than the 4 x threads bound.
+// the one it needs than the kWorksAheadPerThread x threads bound.
 TEST(OrderedWork, TheCallerMakesLaterWorksWhileItsOwnIsMade) {
   constexpr std::size_t kCount = 60;
   for (unsigned threads : {2u, 3u}) {
@@ -73,7 +74,7 @@ TEST(OrderedWork, TheCallerMakesLaterWorksWhileItsOwnIsMade) {
         },
         [&](std::size_t, std::unique_ptr<Square>&, const auto&) { ++used; }, spare);
     EXPECT_GT(3 * by_caller, 2 * kCount) << threads << " threads";
-    EXPECT_LT(farthest, 4 * threads) << threads << " threads";
+    EXPECT_LT(farthest, kWorksAheadPerThread * threads) << threads << " threads";
   }
 }
 

@@ -1,5 +1,6 @@
 #include "renderer/bezier_patch.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace fb76 {
@@ -12,16 +13,16 @@ CubicBasis::CubicBasis(Real t) {
 
 SurfacePoint BezierPatch::evaluate(Real u, Real v) const {
   const CubicBasis bu(u), bv(v);
-  SurfacePoint sp{Vec3(0), Vec3(0), Vec3(0)};
+  // Along v first, each row of the net its point and its derivative, then along u.
+  Vec3 along_v[4], slope_v[4];
   for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      const Vec3& q = at(i, j);
-      sp.position += (bu.b[i] * bv.b[j]) * q;
-      sp.du += (bu.db[i] * bv.b[j]) * q;
-      sp.dv += (bu.b[i] * bv.db[j]) * q;
-    }
+    along_v[i] = bv.b[0] * at(i, 0) + bv.b[1] * at(i, 1) + bv.b[2] * at(i, 2) + bv.b[3] * at(i, 3);
+    slope_v[i] = bv.db[0] * at(i, 0) + bv.db[1] * at(i, 1) + bv.db[2] * at(i, 2) + bv.db[3] * at(i, 3);
   }
-  return sp;
+  const auto along_u = [](const std::array<Real, 4>& w, const Vec3 (&r)[4]) {
+    return w[0] * r[0] + w[1] * r[1] + w[2] * r[2] + w[3] * r[3];
+  };
+  return {along_u(bu.b, along_v), along_u(bu.db, along_v), along_u(bu.b, slope_v)};
 }
 
 Vec3 BezierPatch::normal(Real u, Real v) const { return frame(u, v).normal; }

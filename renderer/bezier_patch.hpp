@@ -25,8 +25,10 @@ struct SurfacePoint {
 struct BezierPatch {
   std::array<Vec3, 16> p;
 
-  // evaluate(): two bases, then for each of the 16 points three weights and three sums.
-  static constexpr FloatOps kEvaluateOps = 2 * ops::kCubicBasis + 16 * FloatOps{.add = 9, .mul = 12};
+  // evaluate(): two bases, then along v each row's point and derivative (two sums of four
+  // products a coordinate), and along u the point and the two derivatives from those (the same).
+  static constexpr FloatOps kEvaluateOps = 2 * ops::kCubicBasis + 4 * 2 * 3 * FloatOps{.add = 3, .mul = 4} +
+                                           3 * 3 * FloatOps{.add = 3, .mul = 4};
   // frame() on top of an evaluation: the cross product, three lengths, the scale and its test,
   // the division.
   static constexpr FloatOps kFrameOps =

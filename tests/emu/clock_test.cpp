@@ -133,11 +133,13 @@ TEST(Clock, AFlatSquareCostsWhatIsWorkedOutByHand) {
   EXPECT_EQ(sub.div, 383u * 32 + 64u * (1 + 2));
   EXPECT_EQ(sub.sqrt + sub.trig + sub.power, 0u);
   // Shading, per fragment: its depth word (6 add, 2 mul, 1 div); the patch's point and normal
-  // (an evaluation, 150 add and 236 mul; the cross product, three lengths, the test and the
-  // division: 11 add, 17 mul, 3 div, 3 sqrt); the normal turned to the viewer (3 add, 3 mul);
-  // Lambert, the gloss test and the sum (7 add, 6 mul); the intensity word (4 add, 1 mul).
-  EXPECT_EQ(s.shading.add, 64u * (6 + 150 + 11 + 3 + 7 + 4));
-  EXPECT_EQ(s.shading.mul, 64u * (2 + 236 + 17 + 3 + 6 + 1));
+  // (an evaluation: the two bases, 6 add and 44 mul; along v, four rows' points and
+  // derivatives, 72 add and 96 mul; along u, the point and two derivatives, 27 add and 36 mul;
+  // then the cross product, three lengths, the test and the division: 11 add, 17 mul, 3 div,
+  // 3 sqrt); the normal turned to the viewer (3 add, 3 mul); Lambert, the gloss test and the sum
+  // (7 add, 6 mul); the intensity word (4 add, 1 mul).
+  EXPECT_EQ(s.shading.add, 64u * (6 + (6 + 72 + 27) + 11 + 3 + 7 + 4));
+  EXPECT_EQ(s.shading.mul, 64u * (2 + (44 + 96 + 36) + 17 + 3 + 6 + 1));
   EXPECT_EQ(s.shading.div, 64u * (1 + 3));
   EXPECT_EQ(s.shading.sqrt, 64u * 3);
   // The device: per fragment FBCS and FBWA for the depth word, its read and write, FBCS again

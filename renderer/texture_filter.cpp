@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "renderer/int_floor.hpp"
 #include "renderer/lanes.hpp"
+#include "renderer/texture_columns.hpp"
 #include "renderer/texture_reconstruction.hpp"
 #include "renderer/texture_rows.hpp"
 
@@ -127,56 +127,6 @@ Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k,
   return sums.total() / sums.total_weight();
 }
 
-// The inverse of a footprint's map: screen offsets (x, y) from texel-space offsets (ds, dt).
-struct ScreenMap {
-  Real i00, i01, i10, i11;
-};
-
-struct ColumnRange {
-  int first, last;
-};
-
-// The columns i of each row (dt = its centre's offset from the footprint's, in texels) whose
-// centres can map within the kernel's square |x|, |y| <= radius on screen, where x and y are
-// linear in ds = i + 1/2 - cs: for each of x and y, a band of ds whose centre moves with dt, found
-// once for the footprint. Widened by a column each way: beyond it, x or y exceeds the radius by
-// at least a column's change of it, far more than its rounding (a coefficient under 1e-9 a
-// column does not narrow the range at all).
-class ColumnsUnderKernel {
- public:
-  ColumnsUnderKernel(Real cs, const ScreenMap& s, Real radius)
-      : cs_(cs), x_(band(s.i00, s.i01, radius)), y_(band(s.i10, s.i11, radius)) {}
-
-  ColumnRange of_row(Real dt) const {
-    Real lo = -kLimit, hi = kLimit;  // of ds
-    for (const Band& b : {x_, y_}) {
-      if (!b.narrows) continue;
-      const Real centre = b.centre_per_dt * dt;
-      lo = std::max(lo, centre - b.half), hi = std::min(hi, centre + b.half);
-    }
-    if (!(lo <= hi)) return {1, 0};
-    // Clamped before it is rounded (for the integer conversion); past the limits, far beyond any
-    // lattice, that moves a bound by a column at most.
-    return {floor_int(std::clamp(lo + cs_ - Real(0.5), -kLimit, kLimit)) - 1,
-            ceil_int(std::clamp(hi + cs_ - Real(0.5), -kLimit, kLimit)) + 1};
-  }
-
- private:
-  static constexpr Real kLimit = 1e9;  // far beyond any lattice (kMaxTaps points), and an int
-  // |slope ds + offset_per_dt dt| <= radius: ds within half of centre_per_dt dt.
-  struct Band {
-    bool narrows;
-    Real centre_per_dt, half;
-  };
-  static Band band(Real slope, Real offset_per_dt, Real radius) {
-    if (!(std::abs(slope) > 1e-9)) return {false, 0, 0};
-    return {true, -offset_per_dt / slope, radius / std::abs(slope)};
-  }
-
-  Real cs_;
-  Band x_, y_;
-};
-
 // The texels whose centres fall under the kernel mapped into the texture, each weighted by the
 // kernel at its centre's preimage on screen.
 Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
@@ -196,20 +146,25 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   };
   while (lattice(stride) > kMaxTaps) ++stride;
   if (stride > 1) ++stats.strided;
-  const ScreenMap screen{i00, i01, i10, i11};
-  const ColumnsUnderKernel under_kernel(m.cs, screen, k.radius);
   const TextureRowsIn in{.cs = m.cs, .i00 = i00, .i01 = i01, .i10 = i10, .i11 = i11, .radius = k.radius,
                          .pyramid = k.pyramid, .stride = stride, .width = t.width(),
                          .clamp = t.wrap_s() == WrapMode::clamp, .step = stride % t.width()};
   // The rows' lattice points where the weight may be positive (the others add nothing), summed
-  // in lanes (renderer/texture_rows.hpp). At most kMaxTaps rows.
+  // in lanes (renderer/texture_rows.hpp). At most kMaxTaps rows, whose columns under the kernel
+  // are found first, several rows at once (renderer/texture_columns.hpp).
+  const RowColumnsIn under_kernel{m.cs, m.ct, column_band(i00, i01, k.radius), column_band(i10, i11, k.radius),
+                                  j0, stride, (j1 - j0) / stride + 1};
+  thread_local std::vector<int> firsts, lasts;
+  firsts.resize(static_cast<std::size_t>(under_kernel.rows + kColumnsGroup));
+  lasts.resize(firsts.size());
+  columns_under_kernel(under_kernel, firsts.data(), lasts.data());
   thread_local std::vector<TextureRow> rows;
   rows.clear();
   const std::uint64_t taps = lattice(stride);
-  for (int j = j0; j <= j1; j += stride) {
+  for (std::size_t r = 0; r < static_cast<std::size_t>(under_kernel.rows); ++r) {
+    const int j = j0 + static_cast<int>(r) * stride;
     const Real dt = j + Real(0.5) - m.ct;
-    const ColumnRange columns = under_kernel.of_row(dt);
-    const int first = std::max(i0, columns.first), last = std::min(i1, columns.last);
+    const int first = std::max(i0, firsts[r]), last = std::min(i1, lasts[r]);
     // The first lattice point at or after `first` (a division only on a coarser lattice).
     const int start = stride == 1 ? std::max(i0, first)
                                   : i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);

@@ -47,6 +47,7 @@ add_executable(fb76_tests
   renderer/lighting_test.cpp
   renderer/newell_format_test.cpp
   renderer/newton_lanes_test.cpp
+  renderer/texture_columns_test.cpp
   renderer/texture_reconstruction_test.cpp
   renderer/texture_rows_test.cpp
   renderer/orbit_pose_test.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <tuple>
 
 #include "emu/band_scheduler.hpp"
@@ -93,6 +94,61 @@ TEST(DirectScan, CoversTheSameCentresAtTheSamePointsOnFourScenes) {
   for (const char* name : {"teapot.toml", "fig5-anamorphic.toml", "fig9b-textured-highlights.toml",
                            "plane-zoneplate.toml"})
     expect_the_same_coverage(name);
+}
+
+// Random patches under perspective: a grid of control points 30 to 130 pixels across, sheared,
+// twisted and bulged by up to a few pixels, a third of them folded over, each at its own eye
+// depth changing by up to a fifth across it. The scan skips a centre only where its pieces' hulls
+// say no point of them comes near (renderer/subdivision.cpp, CornerHull), and starts Newton
+// from guesses; any centre so lost, or found twice, shows here.
+ScreenPatch random_patch(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  const double size = 30 + 100 * unit(rng), x0 = 100 + 250 * unit(rng), y0 = 100 + 250 * unit(rng);
+  const double shear = 0.6 * sym(rng), twist = 0.4 * sym(rng), bulge = 6 * sym(rng), depth = 20 + 30 * unit(rng);
+  const double tilt_u = 0.2 * sym(rng), tilt_v = 0.2 * sym(rng);
+  const double fold = unit(rng) < 0.3 ? 1.5 : 0;  // x then turns back at u = 1/3: a fold on screen
+  ScreenPatch net;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double u = i / 3.0, v = j / 3.0;
+      const double jitter_x = 1.5 * sym(rng), jitter_y = 1.5 * sym(rng);
+      const double x = x0 + size * (u - fold * u * u + shear * v + twist * u * v) + bulge * u * (1 - u) * 4 + jitter_x;
+      const double y = y0 + size * v + bulge * v * (1 - v) * 4 * sym(rng) + jitter_y;
+      const double w = depth * (1 + tilt_u * u + tilt_v * v);
+      net.p[4 * i + j] = Vec4(x * w, y * w, w, w);
+    }
+  return net;
+}
+
+TEST(DirectScan, CoversTheSameCentresAsThePixelSubdivisionOnRandomPatches) {
+  std::mt19937 rng(1976);
+  const PixelWindow window{0, 512, 0, 512};
+  const DepthClip clip{1, 1000, true};
+  std::size_t covered = 0;
+  SubdivisionCounts scanned_counts;
+  for (int trial = 0; trial < 200; ++trial) {
+    const ScreenPatch net = random_patch(rng);
+    Coverage by_end[2];
+    SubdivisionCounts counts[2];
+    for (const SubdivisionEnd end : {SubdivisionEnd::pixel, SubdivisionEnd::scan}) {
+      Coverage& c = by_end[end == SubdivisionEnd::scan];
+      subdivide(net, window, clip, default_visits(window), counts[end == SubdivisionEnd::scan],
+                [&](const Fragment& f) {
+                  const auto [at, fresh] = c.try_emplace({0, f.x, f.y}, Seen{f.u, f.v, f.eye_depth});
+                  if (!fresh && f.eye_depth < at->second.eye_depth) at->second = Seen{f.u, f.v, f.eye_depth};
+                },
+                end);
+    }
+    const Agreement a = compare(by_end[0], by_end[1]);
+    ASSERT_EQ(a.only_pixel, 0) << "trial " << trial;
+    ASSERT_EQ(a.only_scan, 0) << "trial " << trial;
+    EXPECT_LT(a.max_uv, 2e-9) << "trial " << trial;
+    covered += by_end[0].size();
+    scanned_counts += counts[1];
+  }
+  EXPECT_GT(covered, 500000u);
+  EXPECT_GT(scanned_counts.scanned, 10000u);  // most of it scanned
+  EXPECT_GT(scanned_counts.leaves, 100u);     // and some of it at folds or silhouettes
 }
 
 // Through the memory, the plain teapot's words are the same either way: the depth test sees the

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "renderer/patch_frames.hpp"
+
 namespace fb76 {
 
 CubicBasis::CubicBasis(Real t) {
@@ -51,6 +53,26 @@ BezierPatch::Frame BezierPatch::frame(Real u, Real v, FloatOps& tally) const {
     tally += kEvaluateOps + ops::compares(2) + FloatOps{.add = 2};
   }
   return {at.position, Vec3(0, 0, 0)};  // the whole patch is degenerate: no direction is better
+}
+
+std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>& uv, FloatOps& tally) const {
+  PatchFramesIn in;
+  for (int k = 0; k < 16; ++k)
+    for (int c = 0; c < 3; ++c) in.net[c][k] = p[k][c];
+  for (int k = 0; k < 4; ++k) in.u[k] = uv[k].x, in.v[k] = uv[k].y;
+  PatchFramesOut out;
+  patch_frames(in, out);
+  std::array<Frame, 4> f;
+  for (int k = 0; k < 4; ++k) {
+    if (out.degenerate[k]) {
+      f[k] = frame(uv[k].x, uv[k].y, tally);
+      continue;
+    }
+    tally += kEvaluateOps + kFrameOps;
+    f[k] = {Vec3(out.position[0][k], out.position[1][k], out.position[2][k]),
+            Vec3(out.normal[0][k], out.normal[1][k], out.normal[2][k])};
+  }
+  return f;
 }
 
 }  // namespace fb76

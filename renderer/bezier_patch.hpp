@@ -47,6 +47,9 @@ struct BezierPatch {
   Frame frame(Real u, Real v) const;
   // The same, adding the operations it took to `tally`.
   Frame frame(Real u, Real v, FloatOps& tally) const;
+  // frame() at four points, bit for bit, evaluated together in SIMD lanes
+  // (renderer/patch_frames.hpp): a reflecting fragment's corners.
+  std::array<Frame, 4> frames(const std::array<Vec2, 4>& uv, FloatOps& tally) const;
 };
 
 }  // namespace fb76

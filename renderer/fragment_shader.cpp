@@ -48,12 +48,12 @@ Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& p
     tally += kTowardsOps + kMirrorOps;
     return env.seen_direction(at, mirror_direction(towards(normal, view), view), tally);
   };
+  const std::array<BezierPatch::Frame, 4> frames = patch.world->frames(f.corner_uv, tally);
   std::array<Vec3, 4> corners;
   for (int k = 0; k < 4; ++k) {
-    const BezierPatch::Frame corner = patch.world->frame(f.corner_uv[k].x, f.corner_uv[k].y, tally);
     ++stats.patch_evaluations;
     tally += to_viewer_ops(scene_.projection);
-    corners[k] = seen(corner.position, corner.normal, scene_.projection.to_viewer(corner.position));
+    corners[k] = seen(frames[k].position, frames[k].normal, scene_.projection.to_viewer(frames[k].position));
   }
   return env.sample(seen(p, n, v), corners, f.corner_xy, stats.environment);
 }

@@ -2,7 +2,7 @@
 // Clang's vector extension, which becomes SSE2 operations on the baseline x86-64 and AVX2 ones
 // where the build enables it. Each lane is computed exactly as a double alone would be (the same
 // IEEE operations, one by one). Used by renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
-// renderer/texture_columns.cpp and renderer/texture_reconstruction.cpp, whose two builds include
+// renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and renderer/patch_frames.cpp, whose two builds include
 // it at two widths, and at the baseline's width by renderer/texture_filter.cpp.
 #pragma once
 
@@ -35,6 +35,18 @@ inline Lanes abs(Lanes x) {
 // Where m holds, a; elsewhere b.
 inline Lanes select(Mask m, Lanes a, Lanes b) {
   return reinterpret_cast<Lanes>((reinterpret_cast<Mask>(a) & m) | (reinterpret_cast<Mask>(b) & ~m));
+}
+
+// The square root lane by lane, correctly rounded, as std::sqrt's.
+inline Lanes sqrt(Lanes x) {
+#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+  return __builtin_ia32_sqrtpd256(x);
+#elif defined(__SSE2__) && FB76_LANE_WIDTH == 2
+  return __builtin_ia32_sqrtpd(x);
+#else
+  for (int k = 0; k < kLanes; ++k) x[k] = __builtin_sqrt(x[k]);
+  return x;
+#endif
 }
 
 // std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b

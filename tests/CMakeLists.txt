@@ -51,6 +51,7 @@ add_executable(fb76_tests
   renderer/texture_reconstruction_test.cpp
   renderer/texture_rows_test.cpp
   renderer/orbit_pose_test.cpp
+  renderer/patch_frames_test.cpp
   renderer/scene_reader_test.cpp
   renderer/scene_tree_test.cpp
   renderer/shading_in_test.cpp

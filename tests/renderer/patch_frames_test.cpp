@@ -1,0 +1,94 @@
+// Four frames of a patch at once in lanes (BezierPatch::frames, renderer/patch_frames.hpp): each
+// is BezierPatch::frame's bit for bit, with the same operations counted, on random patches and on
+// the teapot's, at their degenerate corners too; and both widths agree.
+#include "renderer/patch_frames.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "renderer/avx2_lanes.hpp"
+#include "renderer/bezier_patch.hpp"
+#include "renderer/newell_format.hpp"
+#include "support/scenes.hpp"
+
+namespace fb76 {
+namespace {
+
+bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+BezierPatch random_patch(std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-5, 5);
+  BezierPatch patch;
+  for (Vec3& q : patch.p) q = Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+  return patch;
+}
+
+// A fragment's corners lie about its centre and may reach past the patch's parameter square.
+std::array<Vec2, 4> random_points(std::mt19937& rng) {
+  std::uniform_real_distribution<double> parameter(-0.2, 1.2);
+  std::array<Vec2, 4> uv;
+  for (Vec2& p : uv) p = Vec2(parameter(rng), parameter(rng));
+  return uv;
+}
+
+void expect_frames_as_frame(const BezierPatch& patch, const std::array<Vec2, 4>& uv) {
+  FloatOps together, alone;
+  const std::array<BezierPatch::Frame, 4> f = patch.frames(uv, together);
+  for (int k = 0; k < 4; ++k) {
+    const BezierPatch::Frame one = patch.frame(uv[k].x, uv[k].y, alone);
+    ASSERT_TRUE(same_bits(f[k].position, one.position)) << "point " << k << " at " << uv[k].x << ", " << uv[k].y;
+    ASSERT_TRUE(same_bits(f[k].normal, one.normal)) << "point " << k << " at " << uv[k].x << ", " << uv[k].y;
+  }
+  ASSERT_EQ(together, alone);
+}
+
+TEST(PatchFrames, AreFrameBitForBitOnRandomPatches) {
+  std::mt19937 rng(5);
+  for (int n = 0; n < 2000; ++n) expect_frames_as_frame(random_patch(rng), random_points(rng));
+}
+
+TEST(PatchFrames, AreFrameBitForBitOnTheTeapotWithItsDegenerateCorners) {
+  const std::vector<BezierPatch> patches = read_newell_patches(test::fixture("newell-teapot.txt"));
+  int degenerate = 0;
+  for (const BezierPatch& patch : patches)
+    for (int i = 0; i <= 8; ++i)
+      for (int j = 0; j <= 8; j += 4) {
+        // A row of four points, the first at the edge u = 0 (the knob's apex, the bottom's centre).
+        std::array<Vec2, 4> uv;
+        for (int k = 0; k < 4; ++k) uv[k] = Vec2(k / 8.0, (i + j) / 16.0);
+        expect_frames_as_frame(patch, uv);
+        PatchFramesIn in;
+        for (int q = 0; q < 16; ++q)
+          for (int c = 0; c < 3; ++c) in.net[c][q] = patch.p[q][c];
+        for (int k = 0; k < 4; ++k) in.u[k] = uv[k].x, in.v[k] = uv[k].y;
+        PatchFramesOut out;
+        patch_frames(in, out);
+        for (bool d : out.degenerate) degenerate += d;
+      }
+  EXPECT_GT(degenerate, 0) << "no point took frame()'s step: the degenerate lanes were not tried";
+}
+
+TEST(PatchFrames, BothWidthsAgreeBitForBit) {
+  if (!avx2_lanes_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
+  std::mt19937 rng(9);
+  for (int n = 0; n < 2000; ++n) {
+    const BezierPatch patch = random_patch(rng);
+    const std::array<Vec2, 4> uv = random_points(rng);
+    PatchFramesIn in;
+    for (int q = 0; q < 16; ++q)
+      for (int c = 0; c < 3; ++c) in.net[c][q] = patch.p[q][c];
+    for (int k = 0; k < 4; ++k) in.u[k] = uv[k].x, in.v[k] = uv[k].y;
+    PatchFramesOut two, four;
+    patch_frames_2(in, two);
+    patch_frames_4(in, four);
+    ASSERT_EQ(std::memcmp(two.position, four.position, sizeof two.position), 0);
+    ASSERT_EQ(std::memcmp(two.normal, four.normal, sizeof two.normal), 0);
+    ASSERT_EQ(std::memcmp(two.degenerate, four.degenerate, sizeof two.degenerate), 0);
+  }
+}
+
+}  // namespace
+}  // namespace fb76

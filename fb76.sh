@@ -20,7 +20,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 packages=(cmake g++ make pkg-config libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
-          libgtest-dev libbenchmark-dev libfftw3-dev fonts-dejavu-core
+          libpng-dev libgtest-dev libbenchmark-dev libfftw3-dev fonts-dejavu-core
           libglfw3-dev libgl-dev libimgui-dev libgl1-mesa-dri xvfb xauth)
 # Only the sanitizer presets and the fuzz verb need these: Debian's clang 14 with its libFuzzer
 # and sanitizer runtimes (clang compiles a sanitized build about three times as fast as g++).

@@ -1,6 +1,7 @@
 # framebuffer: the 256 KiB memory of 16-bit words, word formats, band layout, dumps, the
-# reading and writing of picture files (OpenImageIO, through a module loaded when first needed:
-# framebuffer/image_library.hpp), and the outputs of a run, written all or none.
+# reading and writing of picture files (PNG with libpng; the others with OpenImageIO, through a
+# module loaded when first needed: framebuffer/image_library.hpp), and the outputs of a run,
+# written all or none.
 add_library(fb76_framebuffer
   band_layout.cpp
   file_identity.cpp
@@ -14,9 +15,10 @@ add_library(fb76_framebuffer
   output_set.cpp
   picture_export.cpp
   picture_import.cpp
+  png_file.cpp
   rgb_image.cpp)
 target_include_directories(fb76_framebuffer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fb76_framebuffer PRIVATE fb76_warnings ${CMAKE_DL_LIBS})
+target_link_libraries(fb76_framebuffer PRIVATE fb76_warnings PNG::PNG ${CMAKE_DL_LIBS})
 
 # The module that holds every use of OpenImageIO, loaded with dlopen: beside the fb76 program
 # (build/PRESET/emu), and found there or where the build put it (FB76_IMAGE_MODULE).

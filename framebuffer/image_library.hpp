@@ -3,9 +3,10 @@
 // not linked into the program: Debian 12 builds it with every codec it knows (GDAL, DICOM,
 // OpenCV, FFmpeg, OpenVDB, HEIF...), about 260 shared libraries whose loading took 0.4 s of every
 // start of fb76 and 130 MB of its memory. The implementation (framebuffer/oiio_image_library.cpp)
-// is a module of its own, `fb76_oiio`, loaded the first time a picture is read, written or
-// lettered; a command that touches no picture (console, dump, the units of the tests) never
-// loads it (docs/dependencies.md).
+// is a module of its own, `fb76_oiio`, loaded the first time a picture other than a PNG is read
+// or written (PNG files go through libpng: framebuffer/png_file.hpp), a PNG with transparency
+// read, or a picture lettered; a command that touches no such picture (render to a PNG, console,
+// dump, the units of the tests) never loads it (docs/dependencies.md).
 #pragma once
 
 #include <array>

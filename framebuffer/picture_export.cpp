@@ -8,6 +8,7 @@
 #include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/output_set.hpp"
+#include "framebuffer/png_file.hpp"
 
 namespace fb76 {
 
@@ -31,8 +32,10 @@ ImageLayout plain_layout(int width, int height, int channels, PixelType type) {
   return layout;
 }
 
+// A PNG with libpng (framebuffer/png_file.hpp), any other format with OpenImageIO's module.
 std::string encode_with_library(const std::filesystem::path& path, const ImageLayout& layout, const void* pixels) {
   try {
+    if (container_of(path) == Container::png) return encode_png(layout, pixels);
     return image_library().encode(path.string(), layout, pixels);
   } catch (const ImageLibraryError& e) {
     throw FileError(path.string() + ": cannot write: " + e.what());
@@ -53,8 +56,9 @@ std::string encode_exr(const Film& film, const DepthMapping& depth, const std::f
 }
 
 // A picture named is one to encode: the library is loaded now, before any work, so that a
-// module that cannot load fails the run at its start.
+// module that cannot load fails the run at its start. A PNG needs no module.
 void check_library(const std::filesystem::path& path) {
+  if (container_of(path) == Container::png) return;
   try {
     image_library();
   } catch (const ImageLibraryError& e) {

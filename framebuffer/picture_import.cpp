@@ -12,6 +12,7 @@
 #include "framebuffer/image_library.hpp"
 #include "framebuffer/input_file.hpp"
 #include "framebuffer/output_file.hpp"
+#include "framebuffer/png_file.hpp"
 
 namespace fb76 {
 
@@ -32,9 +33,10 @@ void check_size(const std::filesystem::path& path, const ImageLayout& layout) {
                     " million pixels in all (reduce it, or check that the file is not damaged)");
 }
 
-// A PNG must hold every chunk it starts, up to IEND. OpenImageIO's PNG reader meets a file that
-// ends early in its libpng read callback, which leaves a string behind when libpng jumps out of
-// it (LeakSanitizer: 31 bytes); the chunks' lengths say beforehand whether that can happen.
+// A PNG must hold every chunk it starts, up to IEND: the chunks' lengths say so before a reader
+// starts, in words of the file. (OpenImageIO's PNG reader, which still reads a PNG with
+// transparency, meets a file that ends early in its libpng read callback, and leaves a string
+// behind when libpng jumps out of it: LeakSanitizer, 31 bytes.)
 void check_png_chunks(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary);
   std::array<unsigned char, 8> head{};
@@ -90,7 +92,9 @@ GreyPicture read_grey_picture(const std::filesystem::path& path) {
   check_input_file(path);
   check_png_chunks(path);
   try {
-    std::unique_ptr<ImageReader> in = image_library().open(path.string());
+    // A PNG through libpng, unless its transparency needs OpenImageIO's reading (png_file.hpp).
+    std::unique_ptr<ImageReader> in = has_png_extension(path.string()) ? open_png(path.string()) : nullptr;
+    if (!in) in = image_library().open(path.string());
     check_size(path, in->layout());
     GreyPicture p{in->layout().width, in->layout().height, {}};
     read_rows(path, *in, p);

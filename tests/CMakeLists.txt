@@ -13,6 +13,7 @@ add_executable(fb76_tests
   emu/commands/depth_study_test.cpp
   emu/commands/fidelity_test.cpp
   emu/commands/picture_strip_test.cpp
+  emu/commands/render_memory_test.cpp
   emu/console_numbers_test.cpp
   emu/console_test.cpp
   emu/dump_description_test.cpp
@@ -33,6 +34,7 @@ add_executable(fb76_tests
   framebuffer/memory_image_test.cpp
   framebuffer/output_set_test.cpp
   framebuffer/picture_export_test.cpp
+  framebuffer/png_file_test.cpp
   framebuffer/picture_import_test.cpp
   framebuffer/word_test.cpp
   renderer/accuracy_test.cpp
@@ -70,7 +72,7 @@ add_executable(fb76_tests
   fuzz/render_fuzzer.cpp
   fuzz/scene_fuzzer.cpp)
 target_include_directories(fb76_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::FFTW3)
+target_link_libraries(fb76_tests PRIVATE fb76_commands fb76_view fb76_warnings GTest::gtest_main PkgConfig::FFTW3 PNG::PNG)
 target_compile_definitions(fb76_tests PRIVATE
   FB76_FUZZ_REPLAY
   FB76_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -385,9 +385,16 @@ std::size_t BandPatches::begin_shading(Ahead& ahead) const {
 void BandPatches::shade_chunk(Ahead& ahead, std::size_t chunk) const {
   const FragmentShader& shader = stores_->store.shader();
   const std::size_t end = std::min(ahead.to_shade.size(), (chunk + 1) * Ahead::kChunk);
-  for (std::size_t slot = chunk * Ahead::kChunk; slot < end; ++slot) {
-    const Ahead::ToShade& t = ahead.to_shade[slot];
-    ahead.shaded[slot] = shader.shade(*t.patch, *t.fragment, ahead.counted[chunk]);
+  // Up to four slots at a time of one patch, whose centres' frames are evaluated together.
+  for (std::size_t slot = chunk * Ahead::kChunk; slot < end;) {
+    const ScreenPatchEntry* patch = ahead.to_shade[slot].patch;
+    const Fragment* group[FragmentShader::kGroup];
+    int n = 0;
+    while (n < FragmentShader::kGroup && slot + static_cast<std::size_t>(n) < end &&
+           ahead.to_shade[slot + static_cast<std::size_t>(n)].patch == patch)
+      group[n] = ahead.to_shade[slot + static_cast<std::size_t>(n)].fragment, ++n;
+    shader.shade(*patch, group, n, ahead.counted[chunk], &ahead.shaded[slot]);
+    slot += static_cast<std::size_t>(n);
   }
 }
 

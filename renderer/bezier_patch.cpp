@@ -55,7 +55,8 @@ BezierPatch::Frame BezierPatch::frame(Real u, Real v, FloatOps& tally) const {
   return {at.position, Vec3(0, 0, 0)};  // the whole patch is degenerate: no direction is better
 }
 
-std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>& uv, FloatOps& tally) const {
+std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>& uv, FloatOps& tally,
+                                                     int count) const {
   PatchFramesIn in;
   for (int k = 0; k < 16; ++k)
     for (int c = 0; c < 3; ++c) in.net[c][k] = p[k][c];
@@ -63,7 +64,7 @@ std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>&
   PatchFramesOut out;
   patch_frames(in, out);
   std::array<Frame, 4> f;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < count; ++k) {
     if (out.degenerate[k]) {
       f[k] = frame(uv[k].x, uv[k].y, tally);
       continue;

@@ -48,8 +48,9 @@ struct BezierPatch {
   // The same, adding the operations it took to `tally`.
   Frame frame(Real u, Real v, FloatOps& tally) const;
   // frame() at four points, bit for bit, evaluated together in SIMD lanes
-  // (renderer/patch_frames.hpp): a reflecting fragment's corners.
-  std::array<Frame, 4> frames(const std::array<Vec2, 4>& uv, FloatOps& tally) const;
+  // (renderer/patch_frames.hpp): a reflecting fragment's corners, or the centres of fragments.
+  // Only the first `count` are counted (and taken): the others fill the lanes.
+  std::array<Frame, 4> frames(const std::array<Vec2, 4>& uv, FloatOps& tally, int count = 4) const;
 };
 
 }  // namespace fb76

@@ -13,7 +13,20 @@ FloatOps to_viewer_ops(const ScreenProjection& projection) {
 }
 
 Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
-  const SurfaceSample sample = surface_sample(patch, f, tally);
+  return shade_at(patch, f, patch.world->frame(f.u, f.v, tally.shading), tally);
+}
+
+void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,
+                           RenderStats& tally, Shaded* out) const {
+  std::array<Vec2, kGroup> uv;
+  for (int k = 0; k < kGroup; ++k) uv[k] = Vec2(fragments[k < n ? k : 0]->u, fragments[k < n ? k : 0]->v);
+  const std::array<BezierPatch::Frame, kGroup> at = patch.world->frames(uv, tally.shading, n);
+  for (int k = 0; k < n; ++k) out[k] = shade_at(patch, *fragments[k], at[k], tally);
+}
+
+Shaded FragmentShader::shade_at(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
+                                RenderStats& tally) const {
+  const SurfaceSample sample = surface_sample(patch, f, at, tally);
   const IntensityWord intensity =
       IntensityWord::from_real(intensity_in(scene_.scene.arith, scene_.scene.light, *patch.object, sample));
   ++tally.fragments_shaded;
@@ -21,10 +34,10 @@ Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, R
   return {intensity, sample.n};
 }
 
-// What the lighting model needs at the fragment: normal, view vector, pattern, environment.
+// What the lighting model needs at the fragment, whose point and normal are `at`: normal, view
+// vector, pattern, environment.
 SurfaceSample FragmentShader::surface_sample(const ScreenPatchEntry& patch, const Fragment& f,
-                                             RenderStats& tally) const {
-  const BezierPatch::Frame at = patch.world->frame(f.u, f.v, tally.shading);
+                                             const BezierPatch::Frame& at, RenderStats& tally) const {
   ++tally.patch_evaluations;
   SurfaceSample s;
   s.v = scene_.projection.to_viewer(at.position);

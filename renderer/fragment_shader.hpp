@@ -40,9 +40,17 @@ class FragmentShader {
 
   // Counts into `tally` the fields add_shading() moves.
   Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
+  // The same for n <= kGroup fragments of one patch, into out[0 .. n), their centres' frames
+  // evaluated together (BezierPatch::frames): each as shade() makes it, with the same counts.
+  static constexpr int kGroup = 4;
+  void shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n, RenderStats& tally,
+             Shaded* out) const;
 
  private:
-  SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
+  Shaded shade_at(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
+                  RenderStats& tally) const;
+  SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
+                               RenderStats& tally) const;
   Real reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f, const Vec3& p,
                  const Vec3& n, const Vec3& v, RenderStats& stats) const;
 

@@ -154,24 +154,31 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   // are found first, several rows at once (renderer/texture_columns.hpp).
   const RowColumnsIn under_kernel{m.cs, m.ct, column_band(i00, i01, k.radius), column_band(i10, i11, k.radius),
                                   j0, stride, (j1 - j0) / stride + 1};
+  // The buffers are the thread's own, kept from lookup to lookup; the loop below works through
+  // plain pointers to them.
   thread_local std::vector<int> firsts, lasts;
-  firsts.resize(static_cast<std::size_t>(under_kernel.rows + kColumnsGroup));
+  thread_local std::vector<TextureRow> row_list;
+  const auto n_rows = static_cast<std::size_t>(under_kernel.rows);
+  firsts.resize(n_rows + kColumnsGroup);
   lasts.resize(firsts.size());
+  row_list.resize(n_rows);
+  const int* first_of = firsts.data();
+  const int* last_of = lasts.data();
+  TextureRow* rows = row_list.data();
   columns_under_kernel(under_kernel, firsts.data(), lasts.data());
-  thread_local std::vector<TextureRow> rows;
-  rows.clear();
   const std::uint64_t taps = lattice(stride);
-  for (std::size_t r = 0; r < static_cast<std::size_t>(under_kernel.rows); ++r) {
+  int n = 0;
+  for (std::size_t r = 0; r < n_rows; ++r) {
     const int j = j0 + static_cast<int>(r) * stride;
     const Real dt = j + Real(0.5) - m.ct;
-    const int first = std::max(i0, firsts[r]), last = std::min(i1, lasts[r]);
+    const int first = std::max(i0, first_of[r]), last = std::min(i1, last_of[r]);
     // The first lattice point at or after `first` (a division only on a coarser lattice).
     const int start = stride == 1 ? std::max(i0, first)
                                   : i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
-    if (start <= last) rows.push_back({t.row(j), dt, start, last, start < 0 || last >= t.width()});
+    if (start <= last) rows[n++] = {t.row(j), dt, start, last, start < 0 || last >= t.width()};
   }
   TextureSums sums;
-  add_texture_rows(in, rows.data(), static_cast<int>(rows.size()), sums);
+  add_texture_rows(in, rows, n, sums);
   const Real sum = sums.total(), weights = sums.total_weight();
   const std::uint64_t weighted = sums.weighted;
   stats.weighted += weighted;

@@ -4,6 +4,11 @@
 #include "renderer/texture_reconstruction.hpp"
 
 #include <cstddef>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "renderer/avx2_lanes.hpp"
 #include "renderer/lanes.hpp"
@@ -24,16 +29,56 @@ Lanes kernel(const ReconstructionIn& in, Lanes dx, Lanes dy) {
 
 // The bilinear reconstruction at texel positions (s, t), a lane each, none of whose texels wraps:
 // Texture::bilinear's numbers (s - 1/2 and t - 1/2 are not negative, so truncation floors them).
+// The lanes' truncations, and their texel indices, are found as one vector each.
+using Ints = std::int32_t __attribute__((vector_size(4 * kLanes)));
+
+// The four texels of each lane's square: c00 and c10 of its row, c01 and c11 of the next.
+struct Squares {
+  Lanes c00{}, c10{}, c01{}, c11{};
+};
+
+#if defined(__SSE2__)
+// A row's two texels read together, and the lanes' pairs sorted into columns with shuffles
+// (the vector extension's element access made GCC move each pair through integer registers).
+__m128 pair_at(const float* p) { return _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))); }
+
+#if FB76_LANE_WIDTH == 4
+void columns(const float* const (&p)[4], std::size_t offset, Lanes& left, Lanes& right) {
+  const __m128 u01 = _mm_unpacklo_ps(pair_at(p[0] + offset), pair_at(p[1] + offset));  // l0 l1 r0 r1
+  const __m128 u23 = _mm_unpacklo_ps(pair_at(p[2] + offset), pair_at(p[3] + offset));  // l2 l3 r2 r3
+  left = _mm256_cvtps_pd(_mm_movelh_ps(u01, u23));
+  right = _mm256_cvtps_pd(_mm_movehl_ps(u23, u01));
+}
+#else
+void columns(const float* const (&p)[2], std::size_t offset, Lanes& left, Lanes& right) {
+  const __m128 u01 = _mm_unpacklo_ps(pair_at(p[0] + offset), pair_at(p[1] + offset));  // l0 l1 r0 r1
+  left = _mm_cvtps_pd(u01);
+  right = _mm_cvtps_pd(_mm_movehl_ps(u01, u01));
+}
+#endif
+
+Squares squares(const float* const (&p)[kLanes], std::size_t width) {
+  Squares q;
+  columns(p, 0, q.c00, q.c10);
+  columns(p, width, q.c01, q.c11);
+  return q;
+}
+#else
+Squares squares(const float* const (&p)[kLanes], std::size_t width) {
+  Squares q;
+  for (int k = 0; k < kLanes; ++k) q.c00[k] = p[k][0], q.c10[k] = p[k][1], q.c01[k] = p[k][width], q.c11[k] = p[k][width + 1];
+  return q;
+}
+#endif
+
 Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
   const Lanes x = s - 0.5, y = t - 0.5;
-  Lanes fx{}, fy{}, c00{}, c10{}, c01{}, c11{};
-  const std::size_t width = static_cast<std::size_t>(in.width);
-  for (int k = 0; k < kLanes; ++k) {
-    const int i = static_cast<int>(x[k]), j = static_cast<int>(y[k]);
-    fx[k] = i, fy[k] = j;
-    const float* p = in.texels + static_cast<std::size_t>(j) * width + static_cast<std::size_t>(i);
-    c00[k] = p[0], c10[k] = p[1], c01[k] = p[width], c11[k] = p[width + 1];
-  }
+  const Ints i = __builtin_convertvector(x, Ints), j = __builtin_convertvector(y, Ints);
+  const Ints at = j * in.width + i;
+  const Lanes fx = __builtin_convertvector(i, Lanes), fy = __builtin_convertvector(j, Lanes);
+  const float* p[kLanes];
+  for (int k = 0; k < kLanes; ++k) p[k] = in.texels + static_cast<std::size_t>(at[k]);
+  const auto [c00, c10, c01, c11] = squares(p, static_cast<std::size_t>(in.width));
   const Lanes ax = x - fx, ay = y - fy;
   return (1.0 - ay) * ((1.0 - ax) * c00 + ax * c10) + ay * ((1.0 - ax) * c01 + ax * c11);
 }

@@ -49,12 +49,47 @@ class PngReader final : public ImageReader {
     png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error_, on_error, on_warning);
     if (png_) info_ = png_create_info_struct(png_);
     if (!png_ || !info_) throw ImageLibraryError("libpng could not start: out of memory");
-    if (setjmp(png_jmpbuf(png_))) throw ImageLibraryError(error_.message);
+    const Header header = read_header();
+    if (header == Header::failed) throw ImageLibraryError(error_.message);
+    return header == Header::opaque;
+  }
+
+  const ImageLayout& layout() const override { return layout_; }
+
+  void read_rows(int y0, int y1, int channels, float* out) override {
+    if (!png_ || failed_)
+      throw ImageLibraryError(failed_ ? "the PNG file cannot be read on after its error" : "the PNG file is closed");
+    if (channels < 1 || channels > layout_.channels)
+      throw ImageLibraryError("the PNG file has " + std::to_string(layout_.channels) + " channels, not " +
+                              std::to_string(channels));
+    if (y0 != next_row_ || y1 < y0 || y1 > layout_.height)
+      throw ImageLibraryError("PNG rows are read in order: not rows " + std::to_string(y0) + " to " +
+                              std::to_string(y1) + " after " + std::to_string(next_row_));
+    const unsigned char* bytes = passes_ > 1 ? image_rows(y0) : next_rows(y1 - y0);
+    convert(bytes, static_cast<std::size_t>(y1 - y0), channels, out);
+    next_row_ = y1;
+  }
+
+  void close() override { release(); }
+
+ private:
+  enum class Header { opaque, transparent, failed };
+
+  // Ancillary chunks that can hold much text or data are skipped unread, so that a small file
+  // cannot make libpng keep megabytes of inflated text: only the pixels' size is limited, by
+  // the caller, before they are read.
+  static constexpr png_byte kSkipped[] = "tEXt\0zTXt\0iTXt\0iCCP\0sPLT\0eXIf\0";
+
+  // The header through libpng, and the transformations to 8 or 16 bits of grey or colour.
+  Header read_header() {
+    if (setjmp(png_jmpbuf(png_))) return Header::failed;
     png_init_io(png_, file_);
     png_set_sig_bytes(png_, 8);
+    png_set_keep_unknown_chunks(png_, PNG_HANDLE_CHUNK_NEVER, nullptr, 0);
+    png_set_keep_unknown_chunks(png_, PNG_HANDLE_CHUNK_NEVER, kSkipped, 6);
     png_read_info(png_, info_);
     const int colour = png_get_color_type(png_, info_), depth = png_get_bit_depth(png_, info_);
-    if ((colour & PNG_COLOR_MASK_ALPHA) || png_get_valid(png_, info_, PNG_INFO_tRNS)) return false;
+    if ((colour & PNG_COLOR_MASK_ALPHA) || png_get_valid(png_, info_, PNG_INFO_tRNS)) return Header::transparent;
     if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png_);
     if (colour == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png_);
     if (depth == 16 && std::endian::native == std::endian::little) png_set_swap(png_);  // to the host's order
@@ -64,34 +99,51 @@ class PngReader final : public ImageReader {
     layout_.height = static_cast<int>(png_get_image_height(png_, info_));
     layout_.channels = png_get_channels(png_, info_);
     layout_.type = depth == 16 ? PixelType::u16 : PixelType::u8;
-    layout_.tiled = passes_ > 1;
     row_bytes_ = png_get_rowbytes(png_, info_);
+    return Header::opaque;
+  }
+
+  // The next n rows of a file stored row after row.
+  const unsigned char* next_rows(int n) {
+    const auto rows = static_cast<std::size_t>(n);
+    band_.resize(rows * row_bytes_);
+    starts_.resize(rows);
+    for (std::size_t r = 0; r < rows; ++r) starts_[r] = band_.data() + r * row_bytes_;
+    if (!decode(false)) fail();
+    return band_.data();
+  }
+
+  // An interlaced file's rows from y0, out of its whole image, decoded at the first call. The
+  // image's memory is taken as libpng writes it (not cleared beforehand), so that a file which
+  // ends early holds little of what its header claims.
+  const unsigned char* image_rows(int y0) {
+    if (!image_) {
+      const auto rows = static_cast<std::size_t>(layout_.height);
+      image_.reset(new unsigned char[rows * row_bytes_]);
+      starts_.resize(rows);
+      for (std::size_t r = 0; r < rows; ++r) starts_[r] = image_.get() + r * row_bytes_;
+      if (!decode(true)) fail();
+    }
+    return image_.get() + static_cast<std::size_t>(y0) * row_bytes_;
+  }
+
+  // libpng's reading into starts_ (the whole image, or its rows one by one): false, with
+  // libpng's message in error_, when it failed.
+  bool decode(bool whole) {
+    if (setjmp(png_jmpbuf(png_))) return false;
+    if (whole) {
+      png_read_image(png_, starts_.data());
+    } else {
+      for (png_bytep start : starts_) png_read_row(png_, start, nullptr);
+    }
     return true;
   }
 
-  const ImageLayout& layout() const override { return layout_; }
-
-  void read_rows(int y0, int y1, int channels, float* out) override {
-    if (layout_.tiled ? (y0 != 0 || y1 != layout_.height) : y0 != next_row_ || y1 < y0 || y1 > layout_.height)
-      throw ImageLibraryError("PNG rows are read in order" + std::string(layout_.tiled ? ", an interlaced file whole" : "") +
-                              ": not rows " + std::to_string(y0) + " to " + std::to_string(y1));
-    const auto rows = static_cast<std::size_t>(y1 - y0);
-    std::vector<unsigned char> bytes(rows * row_bytes_);
-    std::vector<png_bytep> starts(rows);
-    for (std::size_t r = 0; r < rows; ++r) starts[r] = bytes.data() + r * row_bytes_;
-    if (setjmp(png_jmpbuf(png_))) throw ImageLibraryError(error_.message);
-    if (layout_.tiled) {
-      png_read_image(png_, starts.data());
-    } else {
-      for (std::size_t r = 0; r < rows; ++r) png_read_row(png_, starts[r], nullptr);
-    }
-    next_row_ = y1;
-    convert(bytes.data(), rows, channels, out);
+  [[noreturn]] void fail() {
+    failed_ = true;  // libpng's state is undefined after its error: nothing more is read
+    throw ImageLibraryError(error_.message);
   }
 
-  void close() override { release(); }
-
- private:
   // The rows' levels, the first `channels` of each pixel.
   void convert(const unsigned char* bytes, std::size_t rows, int channels, float* out) const {
     const auto width = static_cast<std::size_t>(layout_.width), have = static_cast<std::size_t>(layout_.channels),
@@ -123,16 +175,23 @@ class PngReader final : public ImageReader {
   ErrorSlot error_;
   ImageLayout layout_;
   int passes_ = 1, next_row_ = 0;
+  bool failed_ = false;
   std::size_t row_bytes_ = 0;
+  std::vector<unsigned char> band_;              // the rows being read
+  std::unique_ptr<unsigned char[]> image_;       // an interlaced file's whole image
+  std::vector<png_bytep> starts_;                // of each row libpng writes
 };
 
-// libpng's writes, appended to the file's bytes in memory.
+// libpng's writes, appended to the file's bytes in memory. No exception may cross libpng's C
+// frames, and libpng's error must not leave from inside a handler: the failure is noted first.
 void append(png_structp png, png_bytep data, png_size_t size) {
+  bool failed = false;
   try {
     static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
-  } catch (const std::bad_alloc&) {
-    png_error(png, "out of memory");
+  } catch (...) {
+    failed = true;
   }
+  if (failed) png_error(png, "out of memory");
 }
 
 void flush(png_structp) {}
@@ -144,6 +203,20 @@ int colour_type(int channels) {
     case 3: return PNG_COLOR_TYPE_RGB;
     default: return PNG_COLOR_TYPE_RGB_ALPHA;
   }
+}
+
+// libpng's writing of the picture into `png`'s output: false, with libpng's message in the
+// error slot, when it failed. Nothing of this frame is used after libpng's jump back.
+bool write_image(png_structp png, png_infop info, const ImageLayout& l, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(l.width), static_cast<png_uint_32>(l.height),
+               l.type == PixelType::u16 ? 16 : 8, colour_type(l.channels), PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  if (l.type == PixelType::u16 && std::endian::native == std::endian::little) png_set_swap(png);  // to the file's order
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
 }
 
 }  // namespace
@@ -173,19 +246,10 @@ std::string encode_png(const ImageLayout& l, const void* pixels) {
     png_destroy_write_struct(&png, nullptr);
     throw ImageLibraryError("libpng could not start: out of memory");
   }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw ImageLibraryError(error.message);
-  }
   png_set_write_fn(png, &bytes, append, flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(l.width), static_cast<png_uint_32>(l.height),
-               l.type == PixelType::u16 ? 16 : 8, colour_type(l.channels), PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  if (l.type == PixelType::u16 && std::endian::native == std::endian::little) png_set_swap(png);  // to the file's order
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
+  const bool written = write_image(png, info, l, rows.data());
   png_destroy_write_struct(&png, &info);
+  if (!written) throw ImageLibraryError(error.message);
   return bytes;
 }
 

@@ -25,8 +25,9 @@ std::string encode_png(const ImageLayout& layout, const void* pixels);
 
 // The file, opened and its header read; null where OpenImageIO must read it: a picture with an
 // alpha channel or a transparent colour, whose colours OpenImageIO multiplies by their alpha as
-// it reads them. Rows are read in order; an interlaced file is read whole (layout().tiled).
-// Throws ImageLibraryError for a file that cannot be opened, is not a PNG or is damaged.
+// it reads them. Rows are read in order, any number at a time (an interlaced file's whole image
+// is decoded at the first read). Throws ImageLibraryError for a file that cannot be opened, is
+// not a PNG or is damaged; after an error nothing more is read.
 std::unique_ptr<ImageReader> open_png(const std::string& path);
 
 }  // namespace fb76

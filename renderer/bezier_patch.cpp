@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "renderer/patch_frames.hpp"
 
@@ -57,13 +58,14 @@ BezierPatch::Frame BezierPatch::frame(Real u, Real v, FloatOps& tally) const {
 
 std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>& uv, FloatOps& tally,
                                                      int count) const {
+  if (count < 1 || count > 4) throw std::invalid_argument("BezierPatch::frames: 1 to 4 points are counted");
   PatchFramesIn in;
   for (int k = 0; k < 16; ++k)
     for (int c = 0; c < 3; ++c) in.net[c][k] = p[k][c];
   for (int k = 0; k < 4; ++k) in.u[k] = uv[k].x, in.v[k] = uv[k].y;
   PatchFramesOut out;
   patch_frames(in, out);
-  std::array<Frame, 4> f;
+  std::array<Frame, 4> f{};
   for (int k = 0; k < count; ++k) {
     if (out.degenerate[k]) {
       f[k] = frame(uv[k].x, uv[k].y, tally);

@@ -1,6 +1,7 @@
 #include "renderer/fragment_shader.hpp"
 
 #include <array>
+#include <stdexcept>
 
 #include "renderer/environment.hpp"
 #include "renderer/shading_in.hpp"
@@ -18,6 +19,7 @@ Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, R
 
 void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,
                            RenderStats& tally, Shaded* out) const {
+  if (n < 1 || n > kGroup) throw std::invalid_argument("FragmentShader::shade: 1 to 4 fragments a group");
   std::array<Vec2, kGroup> uv;
   for (int k = 0; k < kGroup; ++k) uv[k] = Vec2(fragments[k < n ? k : 0]->u, fragments[k < n ? k : 0]->v);
   const std::array<BezierPatch::Frame, kGroup> at = patch.world->frames(uv, tally.shading, n);

@@ -13,12 +13,15 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "framebuffer/image_library.hpp"
+#include "framebuffer/output_file.hpp"
+#include "framebuffer/picture_import.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fb76 {
@@ -29,6 +32,7 @@ namespace {
 struct Kind {
   int colour, depth;
   bool interlaced = false, transparent = false, gamma = false;
+  int texts = 0;  // compressed text chunks of 7.5 MB each, inflated
 };
 
 std::string name_of(const Kind& k) {
@@ -44,6 +48,26 @@ int samples_of(int colour) {
     case PNG_COLOR_TYPE_RGB_ALPHA: return 4;
     default: return 1;  // a palette index
   }
+}
+
+// libpng's writing of the kind's file; everything it uses was made before, as setjmp requires.
+bool write_png(png_structp png, png_infop info, std::FILE* file, const Kind& k, int width, int height,
+               std::vector<png_color>& palette, std::vector<png_text>& texts, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), k.depth, k.colour,
+               k.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (k.colour == PNG_COLOR_TYPE_PALETTE) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
+  png_byte alpha[1] = {0};
+  png_color_16 key{0, 1, 1, 1, 1};
+  if (k.transparent) png_set_tRNS(png, info, alpha, k.colour == PNG_COLOR_TYPE_PALETTE ? 1 : 0, &key);
+  if (k.gamma) png_set_gAMA(png, info, 1 / 2.2);
+  if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
 }
 
 void write_kind(const std::filesystem::path& path, const Kind& k, int width, int height, std::uint32_t seed) {
@@ -63,30 +87,25 @@ void write_kind(const std::filesystem::path& path, const Kind& k, int width, int
     }
   std::vector<png_bytep> starts;
   for (auto& row : rows) starts.push_back(row.data());
+  std::vector<png_color> palette(static_cast<std::size_t>(1 << std::min(k.depth, 8)));
+  for (png_color& c : palette)
+    c = {static_cast<png_byte>(rng()), static_cast<png_byte>(rng()), static_cast<png_byte>(rng())};
+  std::string text(k.texts > 0 ? 7'500'000 : 0, 'x');  // under libpng's 8 MB a chunk
+  std::vector<png_text> texts(static_cast<std::size_t>(k.texts));
+  for (png_text& t : texts) {
+    t.compression = PNG_TEXT_COMPRESSION_zTXt;
+    t.key = const_cast<char*>("Comment");
+    t.text = text.data();
+    t.text_length = text.size();
+  }
   std::FILE* file = std::fopen(path.c_str(), "wb");
   ASSERT_NE(file, nullptr);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) FAIL() << "libpng failed to write " << path;
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), k.depth, k.colour,
-               k.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  std::vector<png_color> palette(static_cast<std::size_t>(1 << std::min(k.depth, 8)));
-  for (png_color& c : palette)
-    c = {static_cast<png_byte>(rng()), static_cast<png_byte>(rng()), static_cast<png_byte>(rng())};
-  if (k.colour == PNG_COLOR_TYPE_PALETTE) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
-  if (k.transparent) {
-    png_byte alpha[1] = {0};
-    png_color_16 key{0, 1, 1, 1, 1};
-    png_set_tRNS(png, info, alpha, k.colour == PNG_COLOR_TYPE_PALETTE ? 1 : 0, &key);
-  }
-  if (k.gamma) png_set_gAMA(png, info, 1 / 2.2);
-  png_write_info(png, info);
-  png_write_image(png, starts.data());
-  png_write_end(png, nullptr);
+  const bool written = write_png(png, info, file, k, width, height, palette, texts, starts.data());
   png_destroy_write_struct(&png, &info);
   std::fclose(file);
+  ASSERT_TRUE(written) << "libpng failed to write " << path;
 }
 
 // Every level of every row, the file's channels, from a reader.
@@ -127,7 +146,7 @@ TEST(PngFile, EveryOpaqueKindReadsAsOpenImageIOReadsItBitForBit) {
     ASSERT_EQ(ours->layout().width, theirs->layout().width) << path;
     ASSERT_EQ(ours->layout().height, theirs->layout().height) << path;
     ASSERT_EQ(ours->layout().channels, theirs->layout().channels) << path;
-    EXPECT_EQ(ours->layout().tiled, k.interlaced) << path;
+    EXPECT_FALSE(ours->layout().tiled) << path;  // rows in order, an interlaced file's too
     const std::vector<float> a = levels(*ours), b = levels(*theirs);
     ASSERT_EQ(a.size(), b.size()) << path;
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << path;
@@ -268,6 +287,130 @@ TEST(PngFile, RowsAreReadInOrder) {
   in->read_rows(0, 4, 1, out.data());
   EXPECT_THROW(in->read_rows(0, 4, 1, out.data()), ImageLibraryError);
   in->read_rows(4, 8, 1, out.data() + 32);
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+long status_kib(const std::string& field) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  return -1;
+}
+
+// How much more memory this process holds at its peak while it does `work` than before (KiB),
+// or -1 where the peak cannot be reset (Linux's clear_refs: 5 resets VmHWM to the present size).
+long peak_growth_kib(const std::function<void()>& work) {
+  {
+    std::ofstream clear("/proc/self/clear_refs");
+    if (!(clear << "5" << std::flush)) return -1;
+  }
+  const long before = status_kib("VmRSS");
+  try {
+    work();
+  } catch (...) {
+  }
+  const long peak = status_kib("VmHWM");
+  return before < 0 || peak < 0 ? -1 : peak - before;
+}
+
+TEST(PngFile, TextChunksAreSkippedUnread) {
+  test::TempDir dir;
+  const auto path = dir / "texts.png";
+  write_kind(path, {PNG_COLOR_TYPE_GRAY, 8, false, false, false, 12}, 16, 16, 4);  // 90 MB of text, inflated
+  ASSERT_LT(std::filesystem::file_size(path), 1u << 20);
+  std::unique_ptr<ImageReader> in = open_png(path.string());
+  ASSERT_NE(in, nullptr);
+  EXPECT_EQ(levels(*in).size(), 256u);
+  if (kSanitized) GTEST_SKIP() << "a sanitizer's shadow memory is resident too: measured in the release build";
+  const long growth = peak_growth_kib([&] { levels(*open_png(path.string())); });
+  if (growth < 0) GTEST_SKIP() << "the peak memory cannot be reset here (/proc/self/clear_refs)";
+  EXPECT_LT(growth, 16 << 10) << "KiB more at the peak";
+}
+
+std::string big_endian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+std::string chunk(const std::string& type, const std::string& data) {
+  const auto crc = static_cast<std::uint32_t>(
+      ::crc32(::crc32(0, reinterpret_cast<const unsigned char*>(type.data()), 4),
+              reinterpret_cast<const unsigned char*>(data.data()), static_cast<unsigned>(data.size())));
+  return big_endian(static_cast<std::uint32_t>(data.size())) + type + data + big_endian(crc);
+}
+
+// An interlaced file's whole image is decoded at once: its header's claim (at the size limit)
+// must not be taken in memory before the data is there, nor turned into floats whole.
+TEST(PngFile, AnInterlacedClaimTakesOnlyWhatItsDataFills) {
+  test::TempDir dir;
+  const auto path = dir / "claim.png";
+  const std::string ihdr = big_endian(16384) + big_endian(4096) + std::string("\x10\x02\x00\x00\x01", 5);
+  const std::string zeros(64, '\0');
+  std::string idat(128, '\0');
+  uLongf size = idat.size();
+  ASSERT_EQ(::compress(reinterpret_cast<Bytef*>(idat.data()), &size, reinterpret_cast<const Bytef*>(zeros.data()),
+                       zeros.size()),
+            Z_OK);
+  idat.resize(size);
+  std::ofstream(path, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << chunk("IHDR", ihdr)
+                                        << chunk("IDAT", idat) << chunk("IEND", "");
+  std::string error;
+  try {
+    read_grey_picture(path);
+  } catch (const FileError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error.rfind(path.string() + ": cannot read the picture: ", 0), 0u) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  if (kSanitized) GTEST_SKIP() << "a sanitizer's shadow memory is resident too: measured in the release build";
+  const long growth = peak_growth_kib([&] { read_grey_picture(path); });
+  if (growth < 0) GTEST_SKIP() << "the peak memory cannot be reset here (/proc/self/clear_refs)";
+  EXPECT_LT(growth, 64 << 10) << "KiB more at the peak, for a claim of 384 MiB of samples";
+}
+
+TEST(PngFile, NothingIsReadAfterAnErrorOrTheClose) {
+  test::TempDir dir;
+  const auto good = dir / "good.png";
+  write_kind(good, {PNG_COLOR_TYPE_GRAY, 8}, 64, 64, 6);
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::ofstream(dir / "cut.png", std::ios::binary) << bytes.substr(0, bytes.find("IDAT") + 40);  // cut in its data
+  std::unique_ptr<ImageReader> cut = open_png((dir / "cut.png").string());
+  ASSERT_NE(cut, nullptr);
+  std::vector<float> out(64 * 64);
+  try {
+    cut->read_rows(0, 64, 1, out.data());
+    ADD_FAILURE() << "a file cut short was read";
+  } catch (const ImageLibraryError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(cut->read_rows(0, 1, 1, out.data()), ImageLibraryError);
+  std::unique_ptr<ImageReader> in = open_png(good.string());
+  EXPECT_THROW(in->read_rows(0, 1, 2, out.data()), ImageLibraryError);  // one channel only
+  in->close();
+  EXPECT_THROW(in->read_rows(0, 1, 1, out.data()), ImageLibraryError);
+}
+
+TEST(PngFile, WhatAPngCannotHoldIsRefused) {
+  ImageLayout l;
+  l.width = 2, l.height = 2, l.channels = 5;
+  const std::vector<std::uint8_t> pixels(20);
+  EXPECT_THROW(encode_png(l, pixels.data()), ImageLibraryError);
+  l.channels = 1, l.type = PixelType::f32;
+  EXPECT_THROW(encode_png(l, pixels.data()), ImageLibraryError);
 }
 
 }  // namespace

@@ -22,6 +22,8 @@
 #include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_import.hpp"
+#include "support/file_contents.hpp"
+#include "support/sanitized.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fb76 {
@@ -249,11 +251,7 @@ TEST(PngFile, ADamagedFileIsOneLineOfError) {
   EXPECT_EQ(open_error((dir / "missing.png").string()), "cannot open the file: No such file or directory");
   const auto good = dir / "good.png";
   write_kind(good, {PNG_COLOR_TYPE_GRAY, 8}, 64, 64, 5);
-  std::string bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string bytes = test::text_of(good);
   const std::size_t idat = bytes.find("IDAT");
   ASSERT_NE(idat, std::string::npos);
   const std::uint32_t length = (std::uint32_t(static_cast<unsigned char>(bytes[idat - 4])) << 24) |
@@ -289,17 +287,7 @@ TEST(PngFile, RowsAreReadInOrder) {
   in->read_rows(4, 8, 1, out.data() + 32);
 }
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using test::kSanitized;
 
 long status_kib(const std::string& field) {
   std::ifstream status("/proc/self/status");
@@ -382,11 +370,7 @@ TEST(PngFile, NothingIsReadAfterAnErrorOrTheClose) {
   test::TempDir dir;
   const auto good = dir / "good.png";
   write_kind(good, {PNG_COLOR_TYPE_GRAY, 8}, 64, 64, 6);
-  std::string bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string bytes = test::text_of(good);
   std::ofstream(dir / "cut.png", std::ios::binary) << bytes.substr(0, bytes.find("IDAT") + 40);  // cut in its data
   std::unique_ptr<ImageReader> cut = open_png((dir / "cut.png").string());
   ASSERT_NE(cut, nullptr);

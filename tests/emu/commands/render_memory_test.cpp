@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/scenes.hpp"
+#include "support/sanitized.hpp"
 #include "support/temp_dir.hpp"
 
 extern char** environ;
@@ -20,17 +21,7 @@ extern char** environ;
 namespace fb76 {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using test::kSanitized;
 
 struct Finished {
   int status = -1;

@@ -355,9 +355,13 @@ Solve settle(Vec2 at, Real residual, Vec2 ds, Vec2 dt, Vec2& st, FloatOps& tally
     tally += kSquareTestOps;
     return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
   }
-  const Vec2 margin = edge_margin(ds, dt);
   tally += kEdgeMarginOps + kSquareTestOps;
-  if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
+  // A point inside the square is inside whatever the margins: they are measured (two divisions)
+  // only for one outside it.
+  if (!in_unit_square(at.x, at.y, 0)) {
+    const Vec2 margin = edge_margin(ds, dt);
+    if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
+  }
   tally += kSquareTestOps;  // the clamp into the square
   st = Vec2(std::clamp(at.x, Real(0), Real(1)), std::clamp(at.y, Real(0), Real(1)));
   return Solve::inside;
@@ -1038,19 +1042,47 @@ class Subdivider {
   // derivatives there give them: the texture filter's affine map is then the pixel's.
   void emit_scanned(const Piece& piece, const Answer& a, int x, int y, const ScreenJacobian& j) {
     counts_.ops += PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
-    const Vec2 ju = j.ds / piece.du, jv = j.dt / piece.dv;  // screen per unit of u and of v
+    const Vec2 ju = per_parameter(j.ds, piece.du), jv = per_parameter(j.dt, piece.dv);  // screen per unit of u, of v
     const Real det = ju.x * jv.y - ju.y * jv.x;
     const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);
     const Vec2 c(x + 0.5, y + 0.5);
     Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
-    static constexpr std::array<Vec2, 4> kOffsets = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5), Vec2(0.5, 0.5)};
+    // With no area on screen every corner is the centre (a degenerate footprint).
+    const std::array<Vec2, 4> offsets = abs(det) > 0 ? corner_offsets(ju, jv, det) : std::array<Vec2, 4>{};
     for (std::size_t k = 0; k < 4; ++k) {
-      const Vec2 d = kOffsets[k];
-      f.corner_xy[k] = c + d;
-      // (du, dv) = J^-1 d; with no area on screen every corner is the centre (a degenerate footprint).
-      f.corner_uv[k] = abs(det) > 0 ? uv + Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det : uv;
+      f.corner_xy[k] = c + kCornerOffsets[k];
+      f.corner_uv[k] = abs(det) > 0 ? uv + offsets[k] : uv;
     }
     emit_(f);
+  }
+
+  static constexpr std::array<Vec2, 4> kCornerOffsets = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),
+                                                         Vec2(0.5, 0.5)};
+
+  // d / size for a piece's size along an axis, a power of two (1 halved at each split): in IEEE
+  // arithmetic the product by its reciprocal, which is exact, is the same number without a division.
+  static Vec2 per_parameter(const Vec2& d, Real size) {
+    if constexpr (std::is_floating_point_v<Real>) {
+      const Real inverse = 1 / size;
+      return d * inverse;
+    } else {
+      return d / size;
+    }
+  }
+
+  // J^-1 d in (u, v) for each corner's offset d on screen. Opposite corners' offsets are each
+  // other's negations, and in IEEE arithmetic so are their images, exactly (products by -1/2, a
+  // difference and a quotient of negated operands): two quotients, not four.
+  static std::array<Vec2, 4> corner_offsets(const Vec2& ju, const Vec2& jv, Real det) {
+    const auto offset = [&](Vec2 d) { return Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det; };
+    std::array<Vec2, 4> out;
+    if constexpr (std::is_floating_point_v<Real>) {
+      out[0] = offset(kCornerOffsets[0]), out[1] = offset(kCornerOffsets[1]);
+      out[2] = -out[1], out[3] = -out[0];  // kCornerOffsets[2] = -[1], [3] = -[0]
+    } else {
+      for (std::size_t k = 0; k < 4; ++k) out[k] = offset(kCornerOffsets[k]);
+    }
+    return out;
   }
 
   void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {

@@ -32,9 +32,14 @@ inline Lanes abs(Lanes x) {
   return reinterpret_cast<Lanes>(reinterpret_cast<Mask>(x) & kMagnitude);
 }
 
-// Where m holds, a; elsewhere b.
+// Where m holds, a; elsewhere b. A mask's lane is all ones or none, so AVX's blend, which looks
+// at its sign bit, makes the same choice in one operation.
 inline Lanes select(Mask m, Lanes a, Lanes b) {
+#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+  return __builtin_ia32_blendvpd256(b, a, reinterpret_cast<Lanes>(m));
+#else
   return reinterpret_cast<Lanes>((reinterpret_cast<Mask>(a) & m) | (reinterpret_cast<Mask>(b) & ~m));
+#endif
 }
 
 // The square root lane by lane, correctly rounded, as std::sqrt's.
@@ -53,10 +58,17 @@ inline Lanes sqrt(Lanes x) {
 // (written so that it becomes one maxpd).
 inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
 
+// Whether m holds in any lane: the lanes' sign bits at once (movmskpd), where the target has it.
 inline bool any(Mask m) {
+#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+  return __builtin_ia32_movmskpd256(reinterpret_cast<Lanes>(m)) != 0;
+#elif defined(__SSE2__) && FB76_LANE_WIDTH == 2
+  return __builtin_ia32_movmskpd(reinterpret_cast<Lanes>(m)) != 0;
+#else
   std::int64_t bits = 0;
   for (int k = 0; k < kLanes; ++k) bits |= m[k];
   return bits != 0;
+#endif
 }
 
 // A count of the lanes where masks held, kept lane by lane (a mask lane is -1 where it holds).

@@ -14,6 +14,18 @@ namespace fb76 {
 namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
 namespace {
 
+// Lane k's number: the group's centre k, or its first again past its n (one load when the group
+// is whole, rather than a store into each lane).
+Lanes lanes_of(const double* v, int first, int n) {
+  Lanes out;
+  if (n == kLanes) {
+    __builtin_memcpy(&out, v + first, sizeof out);
+  } else {
+    for (int k = 0; k < kLanes; ++k) out[k] = v[first + (k < n ? k : 0)];
+  }
+  return out;
+}
+
 // X, Y and W of the net at a point a lane (the depth is needed only where Newton stops).
 struct LanePoint {
   Lanes x, y, w;
@@ -62,9 +74,9 @@ class Net {
 class BernsteinLanes {
  public:
   void load(const NewtonLeavesIn& in, int first) {
+    const int n = in.n - first < kLanes ? in.n - first : kLanes;
     for (int k = 0; k < 16; ++k)
-      for (int c = 0; c < 4; ++c)
-        for (int l = 0; l < kLanes; ++l) p_[k][c][l] = in.p[k][c][first + l < in.n ? first + l : first];
+      for (int c = 0; c < 4; ++c) p_[k][c] = lanes_of(in.p[k][c], first, n);
   }
   LanePoint point(Lanes s, Lanes t) {
     basis(s, bs_, dbs_), basis(t, bt_, dbt_);
@@ -110,12 +122,12 @@ class LaneGroup {
   void start(const In& in, int first, int n) {
     in_ = &in, first_ = first, n_ = n;
     net_.load(in, first);
-    for (int k = 0; k < kLanes; ++k) {
-      const int c = first + (k < n ? k : 0);
-      cx_[k] = in.cx[c], cy_[k] = in.cy[c], next_s_[k] = in.s[c], next_t_[k] = in.t[c];
-      active_[k] = k < n ? -1 : 0;
-      may_fold_[k] = folds(in, c) ? -1 : 0;
-    }
+    cx_ = lanes_of(in.cx, first, n), cy_ = lanes_of(in.cy, first, n);
+    next_s_ = lanes_of(in.s, first, n), next_t_ = lanes_of(in.t, first, n);
+    Mask lane{};
+    for (int k = 0; k < kLanes; ++k) lane[k] = k;
+    active_ = lane < n;
+    for (int k = 0; k < kLanes; ++k) may_fold_[k] = folds(in, first + (k < n ? k : 0)) ? -1 : 0;
     at_s_ = next_s_, at_t_ = next_t_;
   }
   bool active() const { return any(active_); }

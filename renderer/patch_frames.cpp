@@ -31,8 +31,9 @@ Lanes length(const Vector& a) { return sqrt(a.x * a.x + a.y * a.y + a.z * a.z); 
 // Lanes [first, first + kLanes) of the four points: BezierPatch::evaluate along v, then along u
 // (a coordinate at a time), then frame()'s cross product, lengths and test.
 void frames_from(const PatchFramesIn& in, int first, PatchFramesOut& out) {
-  Lanes u{}, v{};
-  for (int k = 0; k < kLanes; ++k) u[k] = in.u[first + k], v[k] = in.v[first + k];
+  Lanes u, v;  // loaded whole (a store into each lane and a read of them all would stall)
+  __builtin_memcpy(&u, in.u + first, sizeof u);
+  __builtin_memcpy(&v, in.v + first, sizeof v);
   const Basis bu(u), bv(v);
   Lanes position[3], du[3], dv[3];
   for (int c = 0; c < 3; ++c) {
@@ -50,10 +51,8 @@ void frames_from(const PatchFramesIn& in, int first, PatchFramesOut& out) {
   const Lanes scale = length({du[0], du[1], du[2]}) * length({dv[0], dv[1], dv[2]});
   const Mask good = (len > 1e-12 * scale) & (len > 0.0);
   const Lanes normal[3] = {n.x / len, n.y / len, n.z / len};
-  for (int k = 0; k < kLanes; ++k) {
-    for (int c = 0; c < 3; ++c) out.position[c][first + k] = position[c][k], out.normal[c][first + k] = normal[c][k];
-    out.degenerate[first + k] = good[k] == 0;
-  }
+  for (int c = 0; c < 3; ++c) store(out.position[c] + first, position[c]), store(out.normal[c] + first, normal[c]);
+  for (int k = 0; k < kLanes; ++k) out.degenerate[first + k] = good[k] == 0;
 }
 
 void frames(const PatchFramesIn& in, PatchFramesOut& out) {

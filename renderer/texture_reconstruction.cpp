@@ -88,14 +88,15 @@ void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
   Lanes sum[kVectors]{}, weights[kVectors]{};
   Mask weighted{};
   // Accumulator p of the four takes the points (a + p % 2, b + p / 2); lane k of vector v is p = v kLanes + k.
+  Lanes across[kVectors], down[kVectors];
+  for (int v = 0; v < kVectors; ++v)
+    for (int k = 0; k < kLanes; ++k) across[v][k] = (v * kLanes + k) % 2, down[v][k] = (v * kLanes + k) / 2;
+  // reconstruction_offset's operations, lane by lane, on the points' whole-number indices.
+  const auto offsets = [&in](Lanes index) { return in.radius * (-1.0 + (2.0 * index + 1.0) / double(n)); };
   for (int b = 0; b < n; b += 2)
     for (int a = 0; a < n; a += 2)
       for (int v = 0; v < kVectors; ++v) {
-        Lanes dx{}, dy{};
-        for (int k = 0; k < kLanes; ++k) {
-          const int p = v * kLanes + k;
-          dx[k] = reconstruction_offset(in.radius, a + p % 2), dy[k] = reconstruction_offset(in.radius, b + p / 2);
-        }
+        const Lanes dx = offsets(splat(a) + across[v]), dy = offsets(splat(b) + down[v]);
         const Lanes s = in.cs + in.j00 * dx + in.j01 * dy, t = in.ct + in.j10 * dx + in.j11 * dy;
         const Lanes w = kernel(in, dx, dy);
         sum[v] += w * bilinear(in, s, t);

@@ -31,7 +31,7 @@ struct LanePoint {
   Lanes x, y, w;
 };
 
-constexpr int kX = 0, kY = 1, kW = 3;
+constexpr int kX = 0, kY = 1, kE = 2, kW = 3;
 
 // PowerNet's sums (Horner's rule, t then s) at a point a lane.
 class Net {
@@ -41,6 +41,12 @@ class Net {
     s_ = s, t_ = t;
     for (int i = 0; i < 4; ++i) rows_[i] = {cubic(i, kX, t), cubic(i, kY, t), cubic(i, kW, t)};
     return {along_s(&LanePoint::x), along_s(&LanePoint::y), along_s(&LanePoint::w)};
+  }
+  // The eye depth at (s, t): point()'s sums for E (PowerNet::point's third coordinate).
+  Lanes depth(Lanes s, Lanes t) const {
+    Lanes rows[4];
+    for (int i = 0; i < 4; ++i) rows[i] = cubic(i, kE, t);
+    return ((rows[3] * s + rows[2]) * s + rows[1]) * s + rows[0];
   }
   // At the last point: the derivatives along s, then along t.
   void derivatives(LanePoint& qs, LanePoint& qt) const {
@@ -173,8 +179,9 @@ class LaneGroup {
   void write(NewtonLanesOut& out) {
     // A scanned piece's footprints: the derivatives where each lane stopped (the net's last
     // point, every lane's); and the start each solution gives the centre below.
-    Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{}, down_s{}, down_t{};
+    Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{}, down_s{}, down_t{}, depth{};
     if constexpr (std::is_same_v<In, NewtonLanesIn>) {
+      depth = net_.depth(at_s_, at_t_);
       if (evaluated_) {
         LanePoint qs, qt;
         net_.derivatives(qs, qt);
@@ -197,7 +204,7 @@ class LaneGroup {
     store(out.ds_x + c, ds_x_), store(out.ds_y + c, ds_y_), store(out.dt_x + c, dt_x_), store(out.dt_y + c, dt_y_);
     store(out.at_ds_x + c, at_ds_x), store(out.at_ds_y + c, at_ds_y);
     store(out.at_dt_x + c, at_dt_x), store(out.at_dt_y + c, at_dt_y);
-    store(out.down_s + c, down_s), store(out.down_t + c, down_t);
+    store(out.down_s + c, down_s), store(out.down_t + c, down_t), store(out.depth + c, depth);
   }
 
  private:

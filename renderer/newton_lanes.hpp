@@ -57,6 +57,8 @@ struct NewtonLanesOut {
   // ... and the step in (s, t) that the last step's derivatives make for a pixel down on screen
   // (0, 0 where no step was derived): a start for the centre below.
   double down_s[kNewtonBatch], down_t[kNewtonBatch];
+  // ... and the eye depth (E) where each stopped (0 for the leaves).
+  double depth[kNewtonBatch];
   // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
   // derived, updates made, second square tests.
   std::uint64_t points, residuals, derivations, updates, near_tests;

@@ -250,13 +250,6 @@ class PowerNet {
     for (int i = 0; i < 4; ++i) rows_[i] = ((a_[4 * i + 3] * t_ + a_[4 * i + 2]) * t_ + a_[4 * i + 1]) * t_ + a_[4 * i];
     return ((rows_[3] * s_ + rows_[2]) * s_ + rows_[1]) * s_ + rows_[0];
   }
-  // The eye depth alone at st: the same sums as point's third coordinate.
-  Real depth(Vec2 st) const {
-    std::array<Real, 4> rows;
-    for (int i = 0; i < 4; ++i)
-      rows[i] = ((a_[4 * i + 3].z * st.y + a_[4 * i + 2].z) * st.y + a_[4 * i + 1].z) * st.y + a_[4 * i].z;
-    return ((rows[3] * st.x + rows[2]) * st.x + rows[1]) * st.x + rows[0];
-  }
   const std::array<Vec4, 16>& coefficients() const { return a_; }
   // At the last point.
   void derivatives(Vec4& qs, Vec4& qt) const {
@@ -466,7 +459,7 @@ Solve lane_end(const NewtonLanesOut& o, int k, Vec2& at, Vec2& st, FloatOps& tal
 // the answers and counts are solve_one_by_one's, each settled here as solve_centre settles its.
 class ScanLanes {
  public:
-  explicit ScanLanes(const PowerNet& net) : net_(net) {
+  explicit ScanLanes(const PowerNet& net) {
     for (int k = 0; k < 16; ++k)
       for (int c = 0; c < 4; ++c) in_.a[k][c] = net.coefficients()[k][c];
     in_.converged = kConverged, in_.max_steps = kNewtonSteps;
@@ -483,14 +476,13 @@ class ScanLanes {
       Vec2 at;
       a.solve = lane_end(o, k, at, a.answer.st, counts.ops);
       if (a.solve != Solve::inside) continue;
-      a.answer.eye_depth = net_.depth(at);
+      a.answer.eye_depth = o.depth[k];  // E of the net at `at`, by point()'s sums
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
       a.down = Vec2(o.down_s[k], o.down_t[k]);
     }
   }
 
  private:
-  const PowerNet& net_;
   NewtonLanesIn in_;
 };
 #else

@@ -90,7 +90,7 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
   for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
                            &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
                            &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,
-                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t})
+                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t, &NewtonLanesOut::depth})
     EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
 }
 
@@ -129,6 +129,11 @@ void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut&
   screen_point(in, k, o.s[k], o.t[k] + h, x1, y1);
   EXPECT_NEAR(o.at_dt_x[k], (x1 - x0) / (2 * h), 1e-6);
   EXPECT_NEAR(o.at_dt_y[k], (y1 - y0) / (2 * h), 1e-6);
+  // The eye depth there is the net's E.
+  double q = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) q += in.a[4 * i + j][2] * std::pow(o.s[k], i) * std::pow(o.t[k], j);
+  EXPECT_NEAR(o.depth[k], q, 1e-12 * (1 + std::abs(q)));
   // The start it gives the centre below: the last step's derivatives take it a pixel down.
   if (o.derivations > 0 && (o.down_s[k] != 0 || o.down_t[k] != 0)) {
     EXPECT_NEAR(o.ds_x[k] * o.down_s[k] + o.dt_x[k] * o.down_t[k], 0, 1e-12);
@@ -140,6 +145,7 @@ void expect_footprint_derivatives(const NewtonLeavesIn&, const NewtonLanesOut& o
   EXPECT_EQ(o.at_dt_y[k], 0.0);
   EXPECT_EQ(o.down_s[k], 0.0);
   EXPECT_EQ(o.down_t[k], 0.0);
+  EXPECT_EQ(o.depth[k], 0.0);
 }
 
 NewtonLanesIn pieces(std::mt19937& rng, int n) {

@@ -45,8 +45,8 @@ void columns(const RowColumnsIn& in, int* first, int* last) {
     const Mask meet = lo <= hi;
     // Clamped before they are rounded (for the integer conversion); past the limits, far beyond
     // any lattice, that moves a bound by a column at most.
-    const Ints f = floors(clamp(lo + in.cs - 0.5, -kColumnLimit, kColumnLimit)) - 1;
-    const Ints l = ceilings(clamp(hi + in.cs - 0.5, -kColumnLimit, kColumnLimit)) + 1;
+    const Ints f = ceilings(clamp(lo + in.cs - 0.5 - kColumnMargin, -kColumnLimit, kColumnLimit));
+    const Ints l = floors(clamp(hi + in.cs - 0.5 + kColumnMargin, -kColumnLimit, kColumnLimit));
     const Ints meets = __builtin_convertvector(meet, Ints);  // -1 where the bands meet
     store(first + r, (f & meets) | ((Ints{} + 1) & ~meets));  // else first 1 ...
     store(last + r, l & meets);                              // ... and last 0

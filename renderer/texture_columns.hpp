@@ -3,9 +3,10 @@
 // the square |x|, |y| <= radius about the pixel centre; a texel's offset (ds, dt) from the
 // footprint's centre maps to x and y linearly, so on the row at offset dt each of x and y
 // bounds ds to a band whose centre moves with dt: ds within `half` of centre_per_dt dt. The row's
-// columns are those of both bands, widened by a column each way: beyond it, x or y exceeds the
-// radius by at least a column's change of it, far more than its rounding. A band whose slope in
-// ds is under 1e-9 a column does not narrow the range at all.
+// columns are those of both bands, widened by kColumnMargin of a column each way: beyond it, x or
+// y exceeds the radius by at least that part of a column's change of it, far more than its
+// rounding, so every column left out weighs nothing. A band whose slope in ds is under 1e-9 a
+// column does not narrow the range at all.
 //
 // Compiled twice from renderer/texture_columns.cpp, as renderer/newton_lanes.cpp is (see
 // there): two lanes for any x86-64, four with AVX2 (and no FMA). Each lane computes exactly what
@@ -37,6 +38,10 @@ struct RowColumnsIn {
 
 // Far beyond any lattice (kMaxTaps points), and within an int: the columns are clamped to it.
 inline constexpr double kColumnLimit = 1e9;
+// How far past a band's edge, in columns, a column is still taken (its weight zero, or within
+// rounding of it). A whole column each way, as until 2026-12-23, took three or four points a row
+// more than weigh anything (a quarter of all the points summed).
+inline constexpr double kColumnMargin = 0.25;
 // Whole vectors are written: the caller's arrays hold at least `rows` rounded up to this.
 inline constexpr int kColumnsGroup = 4;
 

@@ -1,6 +1,7 @@
 // Each texture row's columns under the kernel, several rows in lanes
-// (renderer/texture_columns.hpp): both widths give the same columns, and each row's are those of
-// the bands worked out for that row alone, in plain double, with the library's floor and ceil.
+// (renderer/texture_columns.hpp): both widths give the same columns, each row's are those of
+// the bands worked out for that row alone, in plain double, with the library's floor and ceil,
+// and no column left out weighs anything.
 #include "renderer/texture_columns.hpp"
 
 #include <gtest/gtest.h>
@@ -47,8 +48,8 @@ void expected(const RowColumnsIn& in, int k, int& first, int& last) {
     first = 1, last = 0;
     return;
   }
-  first = static_cast<int>(std::floor(std::clamp(lo + in.cs - 0.5, -kColumnLimit, kColumnLimit))) - 1;
-  last = static_cast<int>(std::ceil(std::clamp(hi + in.cs - 0.5, -kColumnLimit, kColumnLimit))) + 1;
+  first = static_cast<int>(std::ceil(std::clamp(lo + in.cs - 0.5 - kColumnMargin, -kColumnLimit, kColumnLimit)));
+  last = static_cast<int>(std::floor(std::clamp(hi + in.cs - 0.5 + kColumnMargin, -kColumnLimit, kColumnLimit)));
 }
 
 std::vector<int> room(const RowColumnsIn& in) { return std::vector<int>(static_cast<std::size_t>(in.rows + kColumnsGroup)); }
@@ -69,6 +70,43 @@ TEST(TextureColumns, EachRowsColumnsAreThoseOfItsBandsAlone) {
   }
   EXPECT_GT(empty, 1000);  // rows beyond the footprint were met
   EXPECT_GT(level, 100);   // and bands that do not narrow
+}
+
+// What the narrowed columns stand for: a column left out of a row weighs nothing. Its x and y as
+// the row sums compute them (renderer/texture_rows.cpp), for the columns just beyond each end:
+// the pyramid's weight 1 - max(|x|, |y|) is not positive there, the box's max(|x|, |y|) is over
+// its radius. Footprints of any orientation and size, their maps' coefficients known.
+TEST(TextureColumns, AColumnLeftOutWeighsNothing) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1), centre(-50, 300), scale(-4, 2);
+  const auto coefficient = [&] { return (unit(rng) < 0.5 ? -1 : 1) * std::pow(10.0, scale(rng)); };
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const bool pyramid = unit(rng) < 0.5;
+    const double radius = pyramid ? 1.0 : 0.5;
+    const double i00 = coefficient(), i01 = coefficient(), i10 = coefficient(), i11 = coefficient();
+    const RowColumnsIn in{centre(rng), centre(rng), column_band(i00, i01, radius), column_band(i10, i11, radius),
+                          static_cast<int>(centre(rng)), 1, 40};
+    std::vector<int> first = room(in), last = room(in);
+    columns_under_kernel(in, first.data(), last.data());
+    for (int k = 0; k < in.rows; ++k) {
+      const double dt = (in.j0 + k) + 0.5 - in.ct;
+      const double x_dt = i01 * dt, y_dt = i11 * dt;
+      const auto weighs = [&](int i) {
+        const double ds = i + 0.5 - in.cs;
+        const double m = std::max(std::abs(i00 * ds + x_dt), std::abs(i10 * ds + y_dt));
+        return pyramid ? 1 - m > 0 : m <= radius;
+      };
+      const int f = first[static_cast<std::size_t>(k)], l = last[static_cast<std::size_t>(k)];
+      if (f > l) continue;
+      for (int d = 1; d <= 4; ++d) {
+        ASSERT_FALSE(weighs(f - d)) << "column " << f - d << " before row " << k << "'s first " << f;
+        ASSERT_FALSE(weighs(l + d)) << "column " << l + d << " after row " << k << "'s last " << l;
+        checked += 2;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
 }
 
 TEST(TextureColumns, BothWidthsGiveTheSameColumns) {

@@ -32,8 +32,9 @@ inline Lanes abs(Lanes x) {
   return reinterpret_cast<Lanes>(reinterpret_cast<Mask>(x) & kMagnitude);
 }
 
-// Where m holds, a; elsewhere b. A mask's lane is all ones or none, so AVX's blend, which looks
-// at its sign bit, makes the same choice in one operation.
+// Where m holds, a; elsewhere b. m must be a comparison's answer (or those combined by & | ~),
+// each lane all ones or none, so AVX's blend, which looks at its sign bit, makes the same choice
+// in one operation. Not a tally of count(), whose lanes are counts.
 inline Lanes select(Mask m, Lanes a, Lanes b) {
 #if defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_blendvpd256(b, a, reinterpret_cast<Lanes>(m));
@@ -59,6 +60,7 @@ inline Lanes sqrt(Lanes x) {
 inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
 
 // Whether m holds in any lane: the lanes' sign bits at once (movmskpd), where the target has it.
+// As for select(), m must be a comparison's answer, not a tally.
 inline bool any(Mask m) {
 #if defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_movmskpd256(reinterpret_cast<Lanes>(m)) != 0;

@@ -348,10 +348,12 @@ Solve settle(Vec2 at, Real residual, Vec2 ds, Vec2 dt, Vec2& st, FloatOps& tally
     tally += kSquareTestOps;
     return in_unit_square(at.x, at.y, 0.5) ? Solve::failed : Solve::outside;
   }
+  // Counted as the program's test, which measures the margins every time.
   tally += kEdgeMarginOps + kSquareTestOps;
-  // A point inside the square is inside whatever the margins: they are measured (two divisions)
-  // only for one outside it.
-  if (!in_unit_square(at.x, at.y, 0)) {
+  // A point inside the square is inside whatever the margins (never negative). In IEEE
+  // arithmetic they are then not measured (two divisions); the emulated FP11 and fixed-point
+  // numbers measure them always, since each of their operations may count an underflow.
+  if (!std::is_floating_point_v<Real> || !in_unit_square(at.x, at.y, 0)) {
     const Vec2 margin = edge_margin(ds, dt);
     if (at.x < -margin.x || at.x > 1 + margin.x || at.y < -margin.y || at.y > 1 + margin.y) return Solve::outside;
   }
@@ -1063,8 +1065,10 @@ class Subdivider {
   }
 
   // J^-1 d in (u, v) for each corner's offset d on screen. Opposite corners' offsets are each
-  // other's negations, and in IEEE arithmetic so are their images, exactly (products by -1/2, a
-  // difference and a quotient of negated operands): two quotients, not four.
+  // other's negations, and in IEEE arithmetic so are their images (products by -1/2, a difference
+  // and a quotient of negated operands round to the negated number): two quotients, not four.
+  // Only the sign of a zero image can differ, which uv + 0 does not show (uv is never -0), and
+  // the sign of a NaN's.
   static std::array<Vec2, 4> corner_offsets(const Vec2& ju, const Vec2& jv, Real det) {
     const auto offset = [&](Vec2 d) { return Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det; };
     std::array<Vec2, 4> out;

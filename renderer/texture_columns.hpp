@@ -39,8 +39,8 @@ struct RowColumnsIn {
 // Far beyond any lattice (kMaxTaps points), and within an int: the columns are clamped to it.
 inline constexpr double kColumnLimit = 1e9;
 // How far past a band's edge, in columns, a column is still taken (its weight zero, or within
-// rounding of it). A whole column each way, as until 2026-12-23, took three or four points a row
-// more than weigh anything (a quarter of all the points summed).
+// rounding of it). The floor less one and the ceiling plus one, as until 2026-12-23, took three
+// or four points a row more than weigh anything (a quarter of all the points summed).
 inline constexpr double kColumnMargin = 0.25;
 // Whole vectors are written: the caller's arrays hold at least `rows` rounded up to this.
 inline constexpr int kColumnsGroup = 4;

@@ -73,15 +73,15 @@ TEST(TextureColumns, EachRowsColumnsAreThoseOfItsBandsAlone) {
 }
 
 // What the narrowed columns stand for: a column left out of a row weighs nothing. Its x and y as
-// the row sums compute them (renderer/texture_rows.cpp), for the columns just beyond each end:
-// the pyramid's weight 1 - max(|x|, |y|) is not positive there, the box's max(|x|, |y|) is over
-// its radius. Footprints of any orientation and size, their maps' coefficients known.
+// the row sums compute them (renderer/texture_rows.cpp): the pyramid's weight
+// 1 - max(|x|, |y|) is not positive there, the box's max(|x|, |y|) is over its radius.
+// Footprints of any orientation and size, their maps' coefficients known.
 TEST(TextureColumns, AColumnLeftOutWeighsNothing) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0, 1), centre(-50, 300), scale(-4, 2);
   const auto coefficient = [&] { return (unit(rng) < 0.5 ? -1 : 1) * std::pow(10.0, scale(rng)); };
   int checked = 0;
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < 1000; ++n) {
     const bool pyramid = unit(rng) < 0.5;
     const double radius = pyramid ? 1.0 : 0.5;
     const double i00 = coefficient(), i01 = coefficient(), i10 = coefficient(), i11 = coefficient();
@@ -97,16 +97,17 @@ TEST(TextureColumns, AColumnLeftOutWeighsNothing) {
         const double m = std::max(std::abs(i00 * ds + x_dt), std::abs(i10 * ds + y_dt));
         return pyramid ? 1 - m > 0 : m <= radius;
       };
+      // Every column within 200 of the footprint's centre, on rows with columns and on rows
+      // without (where a narrow band's only weighing column would be lost).
       const int f = first[static_cast<std::size_t>(k)], l = last[static_cast<std::size_t>(k)];
-      if (f > l) continue;
-      for (int d = 1; d <= 4; ++d) {
-        ASSERT_FALSE(weighs(f - d)) << "column " << f - d << " before row " << k << "'s first " << f;
-        ASSERT_FALSE(weighs(l + d)) << "column " << l + d << " after row " << k << "'s last " << l;
-        checked += 2;
+      for (int i = static_cast<int>(in.cs) - 200; i <= static_cast<int>(in.cs) + 200; ++i) {
+        if (i >= f && i <= l) continue;
+        ASSERT_FALSE(weighs(i)) << "column " << i << " outside row " << k << "'s " << f << " .. " << l;
+        ++checked;
       }
     }
   }
-  EXPECT_GT(checked, 100000);
+  EXPECT_GT(checked, 10000000);
 }
 
 TEST(TextureColumns, BothWidthsGiveTheSameColumns) {

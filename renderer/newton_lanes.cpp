@@ -177,8 +177,9 @@ class LaneGroup {
   }
 
   void write(NewtonLanesOut& out) {
-    // A scanned piece's footprints: the derivatives where each lane stopped (the net's last
-    // point, every lane's); and the start each solution gives the centre below.
+    // A scanned piece's eye depths and footprints: E and the derivatives where each lane
+    // stopped (the net's last point, every lane's); and the start each solution gives the
+    // centre below.
     Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{}, down_s{}, down_t{}, depth{};
     if constexpr (std::is_same_v<In, NewtonLanesIn>) {
       depth = net_.depth(at_s_, at_t_);

@@ -60,26 +60,52 @@ TEST(TextureReconstruction, BothWidthsGiveTheSameSumsBitForBit) {
 
 // Point (a, b) into accumulator 2 (b % 2) + a % 2, rows in turn, each row's points in turn,
 // by Texture::bilinear and the kernel's definition, in plain double.
+ReconstructionSums by_definition(const Texture& t, const ReconstructionIn& in, std::uint64_t& zero_weights) {
+  ReconstructionSums expected;
+  for (int b = 0; b < kReconstructionPoints; ++b)
+    for (int a = 0; a < kReconstructionPoints; ++a) {
+      const double dx = reconstruction_offset(in.radius, a), dy = reconstruction_offset(in.radius, b);
+      const double s = in.cs + in.j00 * dx + in.j01 * dy, tt = in.ct + in.j10 * dx + in.j11 * dy;
+      const double m = std::max(std::abs(dx), std::abs(dy));
+      const double w = in.pyramid ? std::max(0.0, 1 - m) : (m <= in.radius ? 1.0 : 0.0);
+      const int p = 2 * (b % 2) + a % 2;
+      expected.sum[p] += w * t.bilinear(s, tt), expected.weights[p] += w, expected.weighted += w > 0;
+      zero_weights += !(w > 0);
+    }
+  return expected;
+}
+
 TEST(TextureReconstruction, EachAccumulatorIsItsPointsSamplesWeightedInOrder) {
   const Texture t = random_texture();
   std::uint64_t zero_weights = 0;
   for (const ReconstructionIn& in : cases(t, 7)) {
-    ReconstructionSums expected;
-    for (int b = 0; b < kReconstructionPoints; ++b)
-      for (int a = 0; a < kReconstructionPoints; ++a) {
-        const double dx = reconstruction_offset(in.radius, a), dy = reconstruction_offset(in.radius, b);
-        const double s = in.cs + in.j00 * dx + in.j01 * dy, tt = in.ct + in.j10 * dx + in.j11 * dy;
-        const double m = std::max(std::abs(dx), std::abs(dy));
-        const double w = in.pyramid ? std::max(0.0, 1 - m) : (m <= in.radius ? 1.0 : 0.0);
-        const int p = 2 * (b % 2) + a % 2;
-        expected.sum[p] += w * t.bilinear(s, tt), expected.weights[p] += w, expected.weighted += w > 0;
-        zero_weights += !(w > 0);
-      }
+    const ReconstructionSums expected = by_definition(t, in, zero_weights);
     ReconstructionSums lanes;
     integrate_reconstruction(in, lanes);
     ASSERT_TRUE(same_bits(lanes, expected)) << lanes.total() << " against " << expected.total();
   }
   EXPECT_EQ(zero_weights, 0u);  // every point lies inside the kernel's support
+}
+
+// The kernel's weights are worked out once and kept (renderer/texture_reconstruction.cpp): a
+// footprint after one of another kernel, whether the shape or only the radius differs, still
+// has its own kernel's weights, at either width.
+TEST(TextureReconstruction, EachFootprintHasItsOwnKernelsWeights) {
+  const Texture t = random_texture();
+  const double radii[] = {1, 0.5, 0.75, 1, 1.5, 0.5};
+  std::uint64_t zero_weights = 0;
+  int k = 0;
+  for (ReconstructionIn in : cases(t, 13)) {
+    in.radius = radii[k % 6], in.pyramid = k % 4 < 2, ++k;
+    const ReconstructionSums expected = by_definition(t, in, zero_weights);
+    ReconstructionSums two, four;
+    integrate_reconstruction_2(in, two);
+    ASSERT_TRUE(same_bits(two, expected)) << "radius " << in.radius << (in.pyramid ? ", pyramid" : ", box");
+    if (!avx2_lanes_available()) continue;
+    integrate_reconstruction_4(in, four);
+    ASSERT_TRUE(same_bits(four, expected)) << "radius " << in.radius << (in.pyramid ? ", pyramid" : ", box");
+  }
+  EXPECT_GT(zero_weights, 0u);  // the pyramid of radius 1.5 has points outside its support
 }
 
 }  // namespace

@@ -18,73 +18,81 @@ struct Accumulators {
   Mask weighted{};
 };
 
-// The kernel's weights at screen offsets (x, y).
+// The kernel's weights at screen offsets (x, y): the pyramid's, or the box's of the radius.
+template <bool Pyramid>
 [[gnu::always_inline]] inline Lanes kernel(const TextureRowsIn& in, Lanes x, Lanes y) {
   const Lanes m = max(abs(x), abs(y));
-  if (in.pyramid) return max(splat(0), 1.0 - m);
+  if constexpr (Pyramid) return max(splat(0), 1.0 - m);
   return select(m <= in.radius, splat(1), splat(0));
 }
 
-// The columns a walked row's points read, in turn: wrapped or clamped, without a division each.
-class ColumnWalk {
+// The column a row read in place takes its point i's texel from: its own, or past the row's
+// last point (a lane that weighs nothing) the last one's again.
+struct InPlace {
+  int last;
+  int operator()(int i) const { return i < last ? i : last; }
+};
+
+// The same for a row that reaches past the texture's edges, its points' columns wrapped or
+// clamped in turn without a division each (asked for in order).
+class Walked {
  public:
-  ColumnWalk(const TextureRowsIn& in, int first) : in_(in), i_(first), column_(first % in.width) {
+  Walked(const TextureRowsIn& in, const TextureRow& row)
+      : in_(in), last_(row.last), i_(row.first), column_(row.first % in.width) {
     if (column_ < 0) column_ += in.width;
   }
-  int next() {
-    const int c = in_.clamp ? (i_ < 0 ? 0 : i_ >= in_.width ? in_.width - 1 : i_) : column_;
+  int operator()(int i) {
+    if (i > last_) return taken_;
+    taken_ = in_.clamp ? (i_ < 0 ? 0 : i_ >= in_.width ? in_.width - 1 : i_) : column_;
     i_ += in_.stride;
     column_ += in_.step;
     if (column_ >= in_.width) column_ -= in_.width;
-    return c;
+    return taken_;
   }
 
  private:
   const TextureRowsIn& in_;
-  int i_, column_;
+  int last_, i_, column_, taken_ = 0;
 };
 
-// Points i, i + stride, ... of the row, `real` of them (the others weigh zero and read nothing),
-// added into an accumulator: texel(i) reads a real point's texel, in order.
-template <class TexelOf>
-[[gnu::always_inline]] inline void add_points(const TextureRowsIn& in, Lanes columns, Lanes x_dt, Lanes y_dt, int i,
-                                              int real, TexelOf& texel, Lanes& sum, Lanes& weights, Mask& weighted) {
-  const Lanes ds = columns + 0.5 - in.cs;
-  const Lanes x = in.i00 * ds + x_dt, y = in.i10 * ds + y_dt;
-  Lanes w = kernel(in, x, y), v{};
-  if (real == kLanes) {
-    for (int k = 0; k < kLanes; ++k) v[k] = texel(i + k * in.stride);
-  } else {
-    for (int k = 0; k < kLanes; ++k) {
-      if (k < real) {
-        v[k] = texel(i + k * in.stride);
-      } else {
-        w[k] = 0;
-      }
-    }
-  }
-  sum += w * v;
-  weights += w;
-  count(weighted, w > 0);
-}
-
-template <class TexelOf>
-[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, TexelOf texel,
+// A row's points four at a time, point m of the row in accumulator m % 4: lane m % kLanes of
+// vector (m % 4) / kLanes. Past the row's last point a lane weighs nothing. One loop, whose
+// count alone depends on the row's length: a row's points are few (about ten), and a second
+// loop for its last one to three cost more in mispredicted branches than it saved.
+template <bool Pyramid, class ColumnOf>
+[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, ColumnOf column_of,
                                            Accumulators& acc) {
   const Lanes x_dt = splat(in.i01 * row.dt), y_dt = splat(in.i11 * row.dt);
-  Lanes step{};  // the lanes' columns from the first (exact, as doubles)
+  const double last = row.last;
+  // The lanes' columns as doubles: whole numbers, so exact, and stepped exactly.
+  Lanes step{};
   for (int k = 0; k < kLanes; ++k) step[k] = double(k) * in.stride;
-  int i = row.first;
-  // Four points at a time: a pair in each vector of two lanes, or one vector of four.
-  for (; row.last - i >= 3 * in.stride; i += 4 * in.stride)
+  Lanes columns[kVectors];
+  for (int v = 0; v < kVectors; ++v) columns[v] = splat(row.first + double(v * kLanes) * in.stride) + step;
+  const double four_points = 4.0 * in.stride;
+  for (int i = row.first; i <= row.last; i += 4 * in.stride)
     for (int v = 0; v < kVectors; ++v) {
-      const int at = i + v * kLanes * in.stride;
-      add_points(in, splat(double(at)) + step, x_dt, y_dt, at, kLanes, texel, acc.sum[v], acc.weights[v], acc.weighted);
+      const Lanes ds = columns[v] + 0.5 - in.cs;
+      const Lanes x = in.i00 * ds + x_dt, y = in.i10 * ds + y_dt;
+      const Lanes w = select(columns[v] <= last, kernel<Pyramid>(in, x, y), splat(0));
+      Lanes texels;
+      for (int k = 0; k < kLanes; ++k) texels[k] = double(row.texels[column_of(i + (v * kLanes + k) * in.stride)]);
+      acc.sum[v] += w * texels;
+      acc.weights[v] += w;
+      count(acc.weighted, w > 0);
+      columns[v] += four_points;
     }
-  // The last one to three, a pair at a time, in accumulators 0 and 1.
-  for (; i <= row.last; i += 2 * in.stride) {
-    const int real = row.last - i >= in.stride ? 2 : 1;
-    add_points(in, splat(double(i)) + step, x_dt, y_dt, i, real, texel, acc.sum[0], acc.weights[0], acc.weighted);
+}
+
+template <bool Pyramid>
+void add_each_row(const TextureRowsIn& in, const TextureRow* rows, int n, Accumulators& acc) {
+  for (int r = 0; r < n; ++r) {
+    const TextureRow& row = rows[r];
+    if (row.walked) {
+      add_row<Pyramid>(in, row, Walked(in, row), acc);
+    } else {
+      add_row<Pyramid>(in, row, InPlace{row.last}, acc);
+    }
   }
 }
 
@@ -95,17 +103,7 @@ void add_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSum
       acc.sum[v][k] = sums.sum[v * kLanes + k];
       acc.weights[v][k] = sums.weights[v * kLanes + k];
     }
-  for (int r = 0; r < n; ++r) {
-    const TextureRow& row = rows[r];
-    if (row.walked) {
-      ColumnWalk walk(in, row.first);
-      auto texel = [&](int) { return double(row.texels[walk.next()]); };
-      add_row(in, row, texel, acc);
-    } else {
-      auto texel = [&](int i) { return double(row.texels[i]); };
-      add_row(in, row, texel, acc);
-    }
-  }
+  in.pyramid ? add_each_row<true>(in, rows, n, acc) : add_each_row<false>(in, rows, n, acc);
   for (int v = 0; v < kVectors; ++v)
     for (int k = 0; k < kLanes; ++k) {
       sums.sum[v * kLanes + k] = acc.sum[v][k];

@@ -1,9 +1,9 @@
 // The texture filter's sums over a footprint's rows (renderer/texture_filter.cpp) in SIMD
 // lanes: each lattice point's weight, the kernel at its preimage on screen, and the weighted sum
-// and the sum of weights, kept in four accumulators (point k of each four in accumulator k; a
-// row's last one to three points in accumulators 0 and 1, a pair at a time). Every lane takes
-// the same IEEE operations whatever the width, and the accumulators are the same four, so the
-// sums are bit for bit the same on every machine.
+// and the sum of weights, kept in four accumulators (point m of a row, counted from its first,
+// in accumulator m % 4, each accumulator's points in the rows' and the points' order). Every
+// lane takes the same IEEE operations whatever the width, and the accumulators are the same
+// four, so the sums are bit for bit the same on every machine.
 //
 // Compiled twice from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is (see there):
 // two lanes for any x86-64, four with AVX2 (and no FMA) where the processor has it. Only plain

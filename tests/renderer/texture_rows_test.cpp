@@ -1,6 +1,6 @@
 // The texture filter's row sums in lanes (renderer/texture_rows.hpp): both widths give the same
-// sums bit for bit, on rows read in place and on rows walked past the texture's edges; and the
-// sums are those of the definition, point by point, to rounding.
+// sums bit for bit, on rows read in place and on rows walked past the texture's edges; and each
+// accumulator holds its points' weighted texels, added in order.
 #include "renderer/texture_rows.hpp"
 
 #include <gtest/gtest.h>
@@ -77,26 +77,24 @@ TEST(TextureRows, BothWidthsGiveTheSameSumsBitForBit) {
 }
 
 // Point by point, in plain double: each point's preimage, the kernel, the texel wrapped or
-// clamped by the test's own arithmetic.
-TEST(TextureRows, TheSumsAreThoseOfEachPointWeightedByTheKernel) {
+// clamped by the test's own arithmetic; point m of a row into accumulator m % 4, in order. The
+// sums are those bit for bit.
+TEST(TextureRows, EachAccumulatorIsItsPointsWeightedByTheKernelInOrder) {
   const std::vector<float> texels = random_texels();
   for (const Case& c : cases(texels, 7)) {
-    double sum = 0, weights = 0;
-    std::uint64_t weighted = 0;
+    TextureSums expected;
     for (const TextureRow& r : c.rows)
-      for (int i = r.first; i <= r.last; i += c.in.stride) {
+      for (int i = r.first, m = 0; i <= r.last; i += c.in.stride, ++m) {
         const double ds = i + 0.5 - c.in.cs;
         const double x = c.in.i00 * ds + c.in.i01 * r.dt, y = c.in.i10 * ds + c.in.i11 * r.dt;
-        const double m = std::max(std::abs(x), std::abs(y));
-        const double w = c.in.pyramid ? std::max(0.0, 1 - m) : (m <= c.in.radius ? 1.0 : 0.0);
+        const double d = std::max(std::abs(x), std::abs(y));
+        const double w = c.in.pyramid ? std::max(0.0, 1 - d) : (d <= c.in.radius ? 1.0 : 0.0);
         const int column = c.in.clamp ? std::clamp(i, 0, kWidth - 1) : ((i % kWidth) + kWidth) % kWidth;
-        sum += w * r.texels[column], weights += w, weighted += w > 0;
+        expected.sum[m % 4] += w * r.texels[column], expected.weights[m % 4] += w, expected.weighted += w > 0;
       }
     TextureSums lanes;
     add_texture_rows(c.in, c.rows.data(), static_cast<int>(c.rows.size()), lanes);
-    ASSERT_NEAR(lanes.total(), sum, 1e-12 * (1 + sum));
-    ASSERT_NEAR(lanes.total_weight(), weights, 1e-12 * (1 + weights));
-    ASSERT_EQ(lanes.weighted, weighted);
+    ASSERT_TRUE(same_bits(lanes, expected)) << lanes.total() << " against " << expected.total();
   }
 }
 

@@ -63,24 +63,23 @@ template <bool Pyramid, class ColumnOf>
 [[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, ColumnOf column_of,
                                            Accumulators& acc) {
   const Lanes x_dt = splat(in.i01 * row.dt), y_dt = splat(in.i11 * row.dt);
-  const double last = row.last;
-  // The lanes' columns as doubles: whole numbers, so exact, and stepped exactly.
+  // The lanes' columns' centres, i + 1/2, as doubles: exact, and stepped exactly.
   Lanes step{};
   for (int k = 0; k < kLanes; ++k) step[k] = double(k) * in.stride;
-  Lanes columns[kVectors];
-  for (int v = 0; v < kVectors; ++v) columns[v] = splat(row.first + double(v * kLanes) * in.stride) + step;
-  const double four_points = 4.0 * in.stride;
+  Lanes centres[kVectors];
+  for (int v = 0; v < kVectors; ++v) centres[v] = splat(row.first + double(v * kLanes) * in.stride + 0.5) + step;
+  const double four_points = 4.0 * in.stride, last_centre = row.last + 0.5;
   for (int i = row.first; i <= row.last; i += 4 * in.stride)
     for (int v = 0; v < kVectors; ++v) {
-      const Lanes ds = columns[v] + 0.5 - in.cs;
+      const Lanes ds = centres[v] - in.cs;
       const Lanes x = in.i00 * ds + x_dt, y = in.i10 * ds + y_dt;
-      const Lanes w = select(columns[v] <= last, kernel<Pyramid>(in, x, y), splat(0));
+      const Lanes w = select(centres[v] <= last_centre, kernel<Pyramid>(in, x, y), splat(0));
       Lanes texels;
       for (int k = 0; k < kLanes; ++k) texels[k] = double(row.texels[column_of(i + (v * kLanes + k) * in.stride)]);
       acc.sum[v] += w * texels;
       acc.weights[v] += w;
       count(acc.weighted, w > 0);
-      columns[v] += four_points;
+      centres[v] += four_points;
     }
 }
 

@@ -1,9 +1,10 @@
 // FB76_LANE_WIDTH doubles worked on as one (2 unless the file's build says otherwise): GCC's and
 // Clang's vector extension, which becomes SSE2 operations on the baseline x86-64 and AVX2 ones
 // where the build enables it. Each lane is computed exactly as a double alone would be (the same
-// IEEE operations, one by one). Used by renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
-// renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and renderer/patch_frames.cpp, whose two builds include
-// it at two widths, and at the baseline's width by renderer/texture_filter.cpp.
+// IEEE operations, one by one). Used by renderer/net_projection.cpp, renderer/newton_lanes.cpp,
+// renderer/texture_rows.cpp, renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp
+// and renderer/patch_frames.cpp, whose two builds include it at two widths, and at the
+// baseline's width by renderer/texture_filter.cpp.
 #pragma once
 
 #include <cstdint>

@@ -10,6 +10,7 @@
 
 #include "renderer/bezier_patch.hpp"
 #include "renderer/int_floor.hpp"
+#include "renderer/net_projection.hpp"
 #include "renderer/newton_lanes.hpp"
 #include "renderer/work_bound.hpp"
 
@@ -115,6 +116,16 @@ int last_centre(R x) {
 // Two divisions and four compares a control point.
 constexpr FloatOps kProjectOps = 16 * FloatOps{.add = 4, .div = 2};
 
+#ifndef FB76_ARITH
+// In SIMD lanes, where the arithmetic is the host's double: the same numbers
+// (renderer/net_projection.hpp).
+ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen) {
+  static_assert(sizeof(net.p) == 64 * sizeof(double) && sizeof(screen) == 32 * sizeof(double));
+  const NetBox box = project_net(reinterpret_cast<const double*>(net.p.data()), reinterpret_cast<double*>(screen.data()));
+  return {box.x_min, box.x_max, box.y_min, box.y_max};
+}
+#else
+// Elsewhere a point at a time.
 ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen) {
   ScreenBounds b{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest(),
                  std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest()};
@@ -128,6 +139,7 @@ ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen
   }
   return b;
 }
+#endif
 
 // Both axes' polygon lengths (12 segments, two differences and two sums each) and their compare.
 constexpr FloatOps kChooseAxisOps = 2 * (12 * FloatOps{.add = 4}) + ops::compares(1);

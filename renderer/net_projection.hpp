@@ -1,0 +1,28 @@
+// A piece's 16 control points projected to the screen, (X/W, Y/W) each, and their box: the
+// first thing a visit of the subdivision does (renderer/subdivision.cpp), 16 divisions in pairs.
+// In SIMD lanes two points a vector with AVX2, whose divider takes four lanes in the time of two,
+// or one point a vector of two. Each quotient is the IEEE one, so the screen points are the
+// scalar ones bit for bit; the box is the least and greatest of them as std::min and std::max
+// take them point after point (only where it holds both zeros might its sign of zero differ,
+// which no comparison sees).
+//
+// Compiled twice from renderer/net_projection.cpp, as renderer/newton_lanes.cpp is (see there):
+// two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data crosses this interface.
+#pragma once
+
+namespace fb76 {
+
+struct NetBox {
+  double x_min, x_max, y_min, y_max;
+};
+
+// `net`: the 16 points' X, Y, Z, W in turn (64 doubles); `screen`: their (x, y) in turn (32).
+// With the widest build the processor can run.
+NetBox project_net(const double* net, double* screen);
+
+// Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
+// renderer/avx2_lanes.hpp).
+NetBox project_net_2(const double* net, double* screen);
+NetBox project_net_4(const double* net, double* screen);
+
+}  // namespace fb76

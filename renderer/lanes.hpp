@@ -59,6 +59,8 @@ inline Lanes sqrt(Lanes x) {
 // std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b
 // (written so that it becomes one maxpd).
 inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
+// std::min(a, b) the same way: b only if b < a (one minpd).
+inline Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }
 
 // Whether m holds in any lane: the lanes' sign bits at once (movmskpd), where the target has it.
 // As for select(), m must be a comparison's answer, not a tally.

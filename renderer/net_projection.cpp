@@ -3,6 +3,8 @@
 // with each other and with the quotients and bounds taken one point at a time.
 #include "renderer/net_projection.hpp"
 
+#include <limits>
+
 #include "renderer/avx2_lanes.hpp"
 #include "renderer/lanes.hpp"
 
@@ -27,11 +29,11 @@ void load(const double* net, int k, Lanes& xy, Lanes& w) {
 #endif
 }
 
-Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }  // std::min(a, b)
-Lanes max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max(a, b)
+// Where the box's bounds start, as std::numeric_limits gives them (a constant, no call).
+constexpr double kGreatest = std::numeric_limits<double>::max();
 
 NetBox project(const double* net, double* screen) {
-  Lanes low = splat(__DBL_MAX__), high = splat(-__DBL_MAX__);  // each lane's coordinate, x or y
+  Lanes low = splat(kGreatest), high = splat(-kGreatest);  // each lane's coordinate, x or y
   for (int k = 0; k < 16; k += kPoints) {
     Lanes xy, w;
     load(net, k, xy, w);
@@ -39,13 +41,17 @@ NetBox project(const double* net, double* screen) {
     store(screen + 2 * k, q);
     low = min(low, q), high = max(high, q);
   }
-  // Lanes 0 and 1 hold the even points' x and y, 2 and 3 (with AVX2) the odd points'.
+  // Lanes 0 and 1 hold x and y of every point (two lanes), or of the even points and lanes 2 and
+  // 3 those of the odd ones (four), folded in after them. Adding +0 turns a zero bound into +0
+  // and leaves any other number as it is.
   NetBox box{low[0], high[0], low[1], high[1]};
   for (int k = 2; k < kLanes; k += 2) {
-    box.x_min = low[k] < box.x_min ? low[k] : box.x_min, box.x_max = box.x_max < high[k] ? high[k] : box.x_max;
+    box.x_min = low[k] < box.x_min ? low[k] : box.x_min;
+    box.x_max = box.x_max < high[k] ? high[k] : box.x_max;
     box.y_min = low[k + 1] < box.y_min ? low[k + 1] : box.y_min;
     box.y_max = box.y_max < high[k + 1] ? high[k + 1] : box.y_max;
   }
+  box.x_min += 0.0, box.x_max += 0.0, box.y_min += 0.0, box.y_max += 0.0;
   return box;
 }
 

@@ -1,10 +1,11 @@
 // A piece's 16 control points projected to the screen, (X/W, Y/W) each, and their box: the
 // first thing a visit of the subdivision does (renderer/subdivision.cpp), 16 divisions in pairs.
-// In SIMD lanes two points a vector with AVX2, whose divider takes four lanes in the time of two,
-// or one point a vector of two. Each quotient is the IEEE one, so the screen points are the
-// scalar ones bit for bit; the box is the least and greatest of them as std::min and std::max
-// take them point after point (only where it holds both zeros might its sign of zero differ,
-// which no comparison sees).
+// In SIMD lanes: one point a vector of two, or two points a vector of four with AVX2, which on
+// this project's machine (an AMD EPYC) divides a vector of four in the time of one of two (not
+// so on every processor: docs/benchmarks.md). Each quotient is the IEEE one, so the screen
+// points are the scalar ones bit for bit. The box is what std::min and std::max make of the
+// points in turn, a zero bound taken as +0: which zero they keep depends on the order, and no
+// comparison tells them apart, so both widths give the box bit for bit.
 //
 // Compiled twice from renderer/net_projection.cpp, as renderer/newton_lanes.cpp is (see there):
 // two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data crosses this interface.

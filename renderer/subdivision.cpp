@@ -117,10 +117,11 @@ int last_centre(R x) {
 constexpr FloatOps kProjectOps = 16 * FloatOps{.add = 4, .div = 2};
 
 #ifndef FB76_ARITH
-// In SIMD lanes, where the arithmetic is the host's double: the same numbers
-// (renderer/net_projection.hpp).
+// In SIMD lanes, where the arithmetic is the host's double: the same screen points, and the
+// same box but for a zero bound's sign, always +0 there (renderer/net_projection.hpp).
 ScreenBounds project_bounds(const ScreenPatch& net, std::array<Vec2, 16>& screen) {
   static_assert(sizeof(net.p) == 64 * sizeof(double) && sizeof(screen) == 32 * sizeof(double));
+  static_assert(std::is_standard_layout_v<Vec4> && std::is_standard_layout_v<Vec2>);
   const NetBox box = project_net(reinterpret_cast<const double*>(net.p.data()), reinterpret_cast<double*>(screen.data()));
   return {box.x_min, box.x_max, box.y_min, box.y_max};
 }

@@ -13,7 +13,6 @@ namespace {
 static_assert(kColumnsGroup % kLanes == 0);
 using Ints = int __attribute__((vector_size(4 * kLanes)));
 
-Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }  // std::min(a, b)
 Lanes clamp(Lanes v, double lo, double hi) { return select(v < lo, splat(lo), select(hi < v, splat(hi), v)); }
 
 // Exact floors and ceilings of numbers within an int: the truncation, corrected by one where it

@@ -86,78 +86,81 @@ Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
 constexpr int kPairs = kReconstructionPoints / 2;  // points are taken two by two along each axis
 
 // Accumulator p of the four takes the points (a + p % 2, b + p / 2): lane k of vector v is
-// p = v kLanes + k, `across` and `down` of the pair's first point.
-struct LanePlaces {
-  Lanes across[kVectors], down[kVectors];
-  LanePlaces() {
-    for (int v = 0; v < kVectors; ++v)
-      for (int k = 0; k < kLanes; ++k) across[v][k] = (v * kLanes + k) % 2, down[v][k] = (v * kLanes + k) / 2;
-  }
-};
+// p = v kLanes + k, `across` and `down` from the pair's first column and row.
+#if FB76_LANE_WIDTH == 4
+constexpr Lanes kAcross[kVectors] = {{0, 1, 0, 1}}, kDown[kVectors] = {{0, 0, 1, 1}};
+#else
+constexpr Lanes kAcross[kVectors] = {{0, 1}, {0, 1}}, kDown[kVectors] = {{0, 0}, {1, 1}};
+#endif
 
 // What a point's offset on screen and texel position owe to its column a alone and to its row b
 // alone, for each pair of columns (rows) and each vector: s = cs + j00 dx + j01 dy adds left to
-// right, so (cs + j00 dx) comes from a and j01 dy from b, and their sum is the whole
-// expression's number; t alike.
+// right, so (cs + j00 dx) comes from the column and j01 dy from the row, and their sum is the
+// whole expression's number; t alike.
 struct PairTerms {
   Lanes offset, s, t;
 };
 struct AxisTerms {
-  PairTerms by_a[kPairs][kVectors], by_b[kPairs][kVectors];
+  PairTerms by_column[kPairs][kVectors], by_row[kPairs][kVectors];
 };
 
 AxisTerms axis_terms(const ReconstructionIn& in) {
-  static const LanePlaces places;
   // reconstruction_offset's operations, lane by lane, on the points' whole-number indices.
   const auto offset = [&in](Lanes index) { return in.radius * (-1.0 + (2.0 * index + 1.0) / double(kReconstructionPoints)); };
   AxisTerms out;
   for (int p = 0; p < kPairs; ++p)
     for (int v = 0; v < kVectors; ++v) {
-      const Lanes dx = offset(splat(2 * p) + places.across[v]), dy = offset(splat(2 * p) + places.down[v]);
-      out.by_a[p][v] = {dx, in.cs + in.j00 * dx, in.ct + in.j10 * dx};
-      out.by_b[p][v] = {dy, in.j01 * dy, in.j11 * dy};
+      const Lanes dx = offset(splat(2 * p) + kAcross[v]), dy = offset(splat(2 * p) + kDown[v]);
+      out.by_column[p][v] = {dx, in.cs + in.j00 * dx, in.ct + in.j10 * dx};
+      out.by_row[p][v] = {dy, in.j01 * dy, in.j11 * dy};
     }
   return out;
 }
 
 // The kernel's weight at each point, the accumulators' sums of them and the count of those not
-// zero: they depend on the kernel alone, so they are worked out for a thread's first footprint
-// of a kernel, in the order the sums take, and kept.
+// zero. They depend on the kernel alone (its radius and shape), so each thread keeps those of the
+// last kernel it used, worked out in the order the sums take: a scene's footprints of one
+// texture all share one kernel.
 struct KernelWeights {
-  double radius = -1;
+  bool filled = false;
+  double radius = 0;
   bool pyramid = false;
-  Lanes at[kPairs][kPairs][kVectors], sums[kVectors];
+  Lanes at[kPairs][kPairs][kVectors]{}, sums[kVectors]{};
   Mask weighted{};
 };
 
-const KernelWeights& kernel_weights(const ReconstructionIn& in, const AxisTerms& terms) {
-  thread_local KernelWeights kept;
-  if (kept.radius == in.radius && kept.pyramid == in.pyramid) return kept;
-  kept.radius = in.radius, kept.pyramid = in.pyramid, kept.weighted = Mask{};
-  for (int v = 0; v < kVectors; ++v) kept.sums[v] = splat(0);
+void fill(KernelWeights& kw, const ReconstructionIn& in, const AxisTerms& terms) {
+  kw.filled = true, kw.radius = in.radius, kw.pyramid = in.pyramid, kw.weighted = Mask{};
+  for (int v = 0; v < kVectors; ++v) kw.sums[v] = splat(0);
   for (int b = 0; b < kPairs; ++b)
     for (int a = 0; a < kPairs; ++a)
       for (int v = 0; v < kVectors; ++v) {
-        const Lanes w = kept.at[b][a][v] = kernel(in, terms.by_a[a][v].offset, terms.by_b[b][v].offset);
-        kept.sums[v] += w;
-        count(kept.weighted, w > 0);
+        const Lanes w = kw.at[b][a][v] = kernel(in, terms.by_column[a][v].offset, terms.by_row[b][v].offset);
+        kw.sums[v] += w;
+        count(kw.weighted, w > 0);
       }
+}
+
+const KernelWeights& kernel_weights(const ReconstructionIn& in, const AxisTerms& terms) {
+  constinit thread_local KernelWeights kept{};
+  if (!(kept.filled && kept.radius == in.radius && kept.pyramid == in.pyramid)) fill(kept, in, terms);
   return kept;
 }
 
 void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
   const AxisTerms terms = axis_terms(in);
-  const KernelWeights& w = kernel_weights(in, terms);
+  const KernelWeights& weights = kernel_weights(in, terms);
   Lanes sum[kVectors]{};
   for (int b = 0; b < kPairs; ++b)
     for (int a = 0; a < kPairs; ++a)
       for (int v = 0; v < kVectors; ++v) {
-        const PairTerms &x = terms.by_a[a][v], &y = terms.by_b[b][v];
-        sum[v] += w.at[b][a][v] * bilinear(in, x.s + y.s, x.t + y.t);
+        const PairTerms &column = terms.by_column[a][v], &row = terms.by_row[b][v];
+        sum[v] += weights.at[b][a][v] * bilinear(in, column.s + row.s, column.t + row.t);
       }
   for (int v = 0; v < kVectors; ++v)
-    for (int k = 0; k < kLanes; ++k) out.sum[v * kLanes + k] = sum[v][k], out.weights[v * kLanes + k] = w.sums[v][k];
-  out.weighted = total(w.weighted);
+    for (int k = 0; k < kLanes; ++k)
+      out.sum[v * kLanes + k] = sum[v][k], out.weights[v * kLanes + k] = weights.sums[v][k];
+  out.weighted = total(weights.weighted);
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "renderer/avx2_lanes.hpp"
@@ -87,23 +89,30 @@ TEST(TextureReconstruction, EachAccumulatorIsItsPointsSamplesWeightedInOrder) {
   EXPECT_EQ(zero_weights, 0u);  // every point lies inside the kernel's support
 }
 
-// The kernel's weights are worked out once and kept (renderer/texture_reconstruction.cpp): a
-// footprint after one of another kernel, whether the shape or only the radius differs, still
-// has its own kernel's weights, at either width.
+// The kernel's weights are kept for the thread's last kernel (renderer/texture_reconstruction.cpp):
+// each footprint still has its own kernel's, at either width, in a sequence of kernels where the
+// next has another shape and the same radius, another radius and the same shape, or is the same.
 TEST(TextureReconstruction, EachFootprintHasItsOwnKernelsWeights) {
   const Texture t = random_texture();
-  const double radii[] = {1, 0.5, 0.75, 1, 1.5, 0.5};
+  struct Kernel {
+    double radius;
+    bool pyramid;
+  };
+  const Kernel sequence[] = {{1, true}, {1, false}, {1, false}, {0.5, false}, {0.5, true}, {0.5, true},
+                             {1.5, true}, {0.75, true}, {0.75, false}, {1, true}};
   std::uint64_t zero_weights = 0;
   int k = 0;
   for (ReconstructionIn in : cases(t, 13)) {
-    in.radius = radii[k % 6], in.pyramid = k % 4 < 2, ++k;
+    const Kernel& kernel = sequence[k++ % std::size(sequence)];
+    in.radius = kernel.radius, in.pyramid = kernel.pyramid;
     const ReconstructionSums expected = by_definition(t, in, zero_weights);
+    const auto where = [&] { return "radius " + std::to_string(in.radius) + (in.pyramid ? ", pyramid" : ", box"); };
     ReconstructionSums two, four;
     integrate_reconstruction_2(in, two);
-    ASSERT_TRUE(same_bits(two, expected)) << "radius " << in.radius << (in.pyramid ? ", pyramid" : ", box");
+    ASSERT_TRUE(same_bits(two, expected)) << where();
     if (!avx2_lanes_available()) continue;
     integrate_reconstruction_4(in, four);
-    ASSERT_TRUE(same_bits(four, expected)) << "radius " << in.radius << (in.pyramid ? ", pyramid" : ", box");
+    ASSERT_TRUE(same_bits(four, expected)) << where();
   }
   EXPECT_GT(zero_weights, 0u);  // the pyramid of radius 1.5 has points outside its support
 }

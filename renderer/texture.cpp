@@ -18,6 +18,7 @@ Texture::Texture(int width, int height, std::vector<float> texels, WrapMode wrap
   // The filters rely on it: a texel outside the kernel, weighted zero, must add nothing.
   if (!std::all_of(texels_.begin(), texels_.end(), [](float x) { return std::isfinite(x); }))
     throw std::invalid_argument("texture: a texel is not a finite number");
+  texels_.resize(texels_.size() + kPadding, 0.0f);
 }
 
 int Texture::wrapped(int i, int n, WrapMode wrap) {

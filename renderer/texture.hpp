@@ -4,6 +4,8 @@
 // [i/W, (i+1)/W) x [j/H, (j+1)/H), its centre at ((i + 1/2)/W, (j + 1/2)/H).
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,11 @@ class Texture {
   int height() const { return height_; }
   WrapMode wrap_s() const { return wrap_s_; }
   WrapMode wrap_t() const { return wrap_t_; }
-  const std::vector<float>& texels() const { return texels_; }
+  // Its texels, row by row.
+  std::span<const float> texels() const { return {texels_.data(), static_cast<std::size_t>(width_) * height_}; }
+  // Past the last texel the texture holds kPadding more, all zero, so that a read of a few
+  // texels at once that runs past a row's end stays inside (renderer/texture_rows.hpp).
+  static constexpr std::size_t kPadding = 4;
 
   // The texel at integer coordinates, wrapped or clamped as the texture says.
   float texel(int i, int j) const { return row(j)[column(i)]; }

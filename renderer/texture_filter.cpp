@@ -32,6 +32,8 @@ std::optional<FilterKind> filter_named(const std::string& name) {
 
 namespace {
 
+static_assert(Texture::kPadding >= kRowReadPast, "the rows read in place may read past a row's end");
+
 // A weighting over screen offsets from the pixel centre: the pyramid of base 2x2 pixels,
 // 1 - max(|dx|, |dy|), or the box of one pixel.
 struct Kernel {

@@ -22,45 +22,85 @@ struct Accumulators {
 template <bool Pyramid>
 [[gnu::always_inline]] inline Lanes kernel(const TextureRowsIn& in, Lanes x, Lanes y) {
   const Lanes m = max(abs(x), abs(y));
-  if constexpr (Pyramid) return max(splat(0), 1.0 - m);
-  return select(m <= in.radius, splat(1), splat(0));
+  if constexpr (Pyramid) {
+    return max(splat(0), 1.0 - m);
+  } else {
+    return select(m <= in.radius, splat(1), splat(0));
+  }
 }
 
-// The column a row read in place takes its point i's texel from: its own, or past the row's
-// last point (a lane that weighs nothing) the last one's again.
-struct InPlace {
-  int last;
-  int operator()(int i) const { return i < last ? i : last; }
+// The texels of a vector's points, at columns at, at + stride, ... (kLanes of them), by three
+// kinds of row. Past the row's last point a lane weighs nothing: what it reads needs only be a
+// finite number (zero times it adds nothing), which every texel is.
+
+// A row read in place on the unit lattice: the vector's texels in one load. Past the row's last
+// point it reads on, at most kRowReadPast texels, into the next row or the texture's padding.
+struct Contiguous {
+  const float* texels;
+  Lanes operator()(int at) const {
+    using Floats = float __attribute__((vector_size(4 * kLanes)));
+    Floats f;
+    __builtin_memcpy(&f, texels + at, sizeof f);
+    return __builtin_convertvector(f, Lanes);
+  }
+};
+static_assert(3 <= kRowReadPast);  // the last of four points
+
+// A row read in place on a coarser lattice: a lane past the last point reads the last one's
+// again (the last point is the last lattice column at or before `last`).
+class Strided {
+ public:
+  Strided(const TextureRowsIn& in, const TextureRow& row)
+      : in_(in), row_(row), end_(row.first + (row.last - row.first) / in.stride * in.stride) {}
+  Lanes operator()(int at) const {
+    Lanes t;
+    for (int k = 0; k < kLanes; ++k) {
+      const int i = at + k * in_.stride;
+      t[k] = double(row_.texels[i < end_ ? i : end_]);
+    }
+    return t;
+  }
+
+ private:
+  const TextureRowsIn& in_;
+  const TextureRow& row_;
+  int end_;  // the last point's column
 };
 
-// The same for a row that reaches past the texture's edges, its points' columns wrapped or
-// clamped in turn without a division each (asked for in order).
+// A row that reaches past the texture's edges: its points' columns wrapped or clamped in turn,
+// without a division each (asked for in order); past the last point the last one's again.
 class Walked {
  public:
   Walked(const TextureRowsIn& in, const TextureRow& row)
-      : in_(in), last_(row.last), i_(row.first), column_(row.first % in.width) {
+      : in_(in), row_(row), i_(row.first), column_(row.first % in.width) {
     if (column_ < 0) column_ += in.width;
   }
-  int operator()(int i) {
-    if (i > last_) return taken_;
+  Lanes operator()(int at) {
+    Lanes t;
+    for (int k = 0; k < kLanes; ++k) t[k] = double(row_.texels[column(at + k * in_.stride)]);
+    return t;
+  }
+
+ private:
+  int column(int i) {
+    if (i > row_.last) return taken_;
     taken_ = in_.clamp ? (i_ < 0 ? 0 : i_ >= in_.width ? in_.width - 1 : i_) : column_;
     i_ += in_.stride;
     column_ += in_.step;
     if (column_ >= in_.width) column_ -= in_.width;
     return taken_;
   }
-
- private:
   const TextureRowsIn& in_;
-  int last_, i_, column_, taken_ = 0;
+  const TextureRow& row_;
+  int i_, column_, taken_ = 0;
 };
 
 // A row's points four at a time, point m of the row in accumulator m % 4: lane m % kLanes of
 // vector (m % 4) / kLanes. Past the row's last point a lane weighs nothing. One loop, whose
 // count alone depends on the row's length: a row's points are few (about ten), and a second
 // loop for its last one to three cost more in mispredicted branches than it saved.
-template <bool Pyramid, class ColumnOf>
-[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, ColumnOf column_of,
+template <bool Pyramid, class TexelsOf>
+[[gnu::always_inline]] inline void add_row(const TextureRowsIn& in, const TextureRow& row, TexelsOf texels_of,
                                            Accumulators& acc) {
   const Lanes x_dt = splat(in.i01 * row.dt), y_dt = splat(in.i11 * row.dt);
   // The lanes' columns' centres, i + 1/2, as doubles: exact, and stepped exactly.
@@ -74,8 +114,7 @@ template <bool Pyramid, class ColumnOf>
       const Lanes ds = centres[v] - in.cs;
       const Lanes x = in.i00 * ds + x_dt, y = in.i10 * ds + y_dt;
       const Lanes w = select(centres[v] <= last_centre, kernel<Pyramid>(in, x, y), splat(0));
-      Lanes texels;
-      for (int k = 0; k < kLanes; ++k) texels[k] = double(row.texels[column_of(i + (v * kLanes + k) * in.stride)]);
+      const Lanes texels = texels_of(i + v * kLanes * in.stride);
       acc.sum[v] += w * texels;
       acc.weights[v] += w;
       count(acc.weighted, w > 0);
@@ -89,8 +128,10 @@ void add_each_row(const TextureRowsIn& in, const TextureRow* rows, int n, Accumu
     const TextureRow& row = rows[r];
     if (row.walked) {
       add_row<Pyramid>(in, row, Walked(in, row), acc);
+    } else if (in.stride == 1) {
+      add_row<Pyramid>(in, row, Contiguous{row.texels}, acc);
     } else {
-      add_row<Pyramid>(in, row, InPlace{row.last}, acc);
+      add_row<Pyramid>(in, row, Strided(in, row), acc);
     }
   }
 }
@@ -102,7 +143,11 @@ void add_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSum
       acc.sum[v][k] = sums.sum[v * kLanes + k];
       acc.weights[v][k] = sums.weights[v * kLanes + k];
     }
-  in.pyramid ? add_each_row<true>(in, rows, n, acc) : add_each_row<false>(in, rows, n, acc);
+  if (in.pyramid) {
+    add_each_row<true>(in, rows, n, acc);
+  } else {
+    add_each_row<false>(in, rows, n, acc);
+  }
   for (int v = 0; v < kVectors; ++v)
     for (int k = 0; k < kLanes; ++k) {
       sums.sum[v * kLanes + k] = acc.sum[v][k];

@@ -26,7 +26,15 @@ struct TextureRowsIn {
   int step;                     // stride modulo the width
 };
 
-// One row's lattice points first, first + stride, ... <= last (first <= last).
+// A row read in place (not walked) on the unit lattice may be read up to this many texels past
+// its last point, for whole vectors: into the texture's next row or past its end, where the
+// texture must hold that many more (Texture::kPadding). Every texel that may be read must be a
+// finite number: a point past a row's end weighs zero, and zero times it must add nothing.
+inline constexpr int kRowReadPast = 3;
+
+// One row's lattice points first, first + stride, ... <= last (first <= last). A row not walked
+// is read at columns first .. last (and up to kRowReadPast beyond, on the unit lattice); a walked
+// row at its columns wrapped or clamped into 0 .. width - 1.
 struct TextureRow {
   const float* texels;  // the row's
   double dt;            // its centre's offset from the footprint's, in texels

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <span>
 #include <stdexcept>
+#include <vector>
 
 namespace fb76 {
 namespace {
@@ -144,7 +146,7 @@ Footprint sheared_footprint(std::mt19937& rng, Real texels) {
 // The filter's sum against the definition, computed here over every texel whose centre may
 // fall under the kernel: its preimage on screen through the inverse of the footprint's map,
 // the kernel's weight there, the texel wrapped or clamped by the test's own arithmetic.
-Real definition_sum(const std::vector<float>& texels, WrapMode wrap, const Footprint& f, bool pyramid) {
+Real definition_sum(std::span<const float> texels, WrapMode wrap, const Footprint& f, bool pyramid) {
   const Real cs = f.uv.x * 256, ct = f.uv.y * 256;
   const Real j00 = f.du_dxy.x * 256, j01 = f.du_dxy.y * 256, j10 = f.dv_dxy.x * 256, j11 = f.dv_dxy.y * 256;
   const Real det = j00 * j11 - j01 * j10;

@@ -21,38 +21,47 @@ constexpr int kWidth = 64;
 struct Case {
   TextureRowsIn in;
   std::vector<TextureRow> rows;
+  // Each row's texels on their own, just as many as the row may read: a read past them is a
+  // read out of bounds, which the address sanitizer (CI) reports.
+  std::vector<std::vector<float>> texels;
 };
+
+// A row's texels: random, as many as it may read (renderer/texture_rows.hpp): a walked row's
+// whole width, a row read in place up to its last point and, on the unit lattice, kRowReadPast
+// more.
+std::vector<float> row_texels(std::mt19937& rng, std::size_t size) {
+  std::uniform_real_distribution<float> unit(0, 1);
+  std::vector<float> t(size);
+  for (float& v : t) v = unit(rng);
+  return t;
+}
 
 // Random footprints' rows over a random texture: strides 1 to 5, both kernels, both wraps,
 // rows inside the texture and rows reaching past either edge.
-std::vector<Case> cases(const std::vector<float>& texels, std::uint32_t seed) {
+std::vector<Case> cases(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1), coefficient(-0.4, 0.4);
-  std::uniform_int_distribution<int> stride_of(1, 5), length(0, 40), start(-30, 90), row_of(0, kWidth - 1);
+  std::uniform_int_distribution<int> stride_of(1, 5), length(0, 40), start(-30, 90);
   std::vector<Case> out;
+  out.reserve(300);
   for (int k = 0; k < 300; ++k) {
-    Case c;
+    Case& c = out.emplace_back();
     const int stride = stride_of(rng);
     const bool clamp = unit(rng) < 0.5;
     c.in = TextureRowsIn{kWidth * unit(rng), coefficient(rng), coefficient(rng), coefficient(rng), coefficient(rng),
                          unit(rng) < 0.5 ? 1.0 : 0.5, unit(rng) < 0.5, stride, kWidth, clamp, stride % kWidth};
-    for (int r = 0, rows = 1 + length(rng) / 4; r < rows; ++r) {
-      const int first = start(rng), last = first + length(rng) * stride / 3;
-      const bool walked = first < 0 || last >= kWidth;
-      c.rows.push_back({texels.data() + static_cast<std::size_t>(row_of(rng)) * kWidth, 20 * unit(rng) - 10, first,
-                        walked ? last : std::min(last, kWidth - 1), walked});
+    const int rows = 1 + length(rng) / 4;
+    c.texels.reserve(static_cast<std::size_t>(rows));
+    for (int r = 0; r < rows; ++r) {
+      const int first = start(rng), proposed_last = first + length(rng) * stride / 3;
+      const bool walked = first < 0 || proposed_last >= kWidth;
+      const int last = walked ? proposed_last : std::min(proposed_last, kWidth - 1);
+      const int readable = walked ? kWidth : last + 1 + (stride == 1 ? kRowReadPast : 0);
+      c.texels.push_back(row_texels(rng, static_cast<std::size_t>(readable)));
+      c.rows.push_back({c.texels.back().data(), 20 * unit(rng) - 10, first, last, walked});
     }
-    out.push_back(c);
   }
   return out;
-}
-
-std::vector<float> random_texels() {
-  std::vector<float> t(kWidth * kWidth);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> unit(0, 1);
-  for (float& v : t) v = unit(rng);
-  return t;
 }
 
 bool same_bits(const TextureSums& a, const TextureSums& b) {
@@ -64,9 +73,8 @@ bool same_bits(const TextureSums& a, const TextureSums& b) {
 
 TEST(TextureRows, BothWidthsGiveTheSameSumsBitForBit) {
   if (!avx2_lanes_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
-  const std::vector<float> texels = random_texels();
   int walked = 0;
-  for (const Case& c : cases(texels, 3)) {
+  for (const Case& c : cases(3)) {
     TextureSums two, four;
     add_texture_rows_2(c.in, c.rows.data(), static_cast<int>(c.rows.size()), two);
     add_texture_rows_4(c.in, c.rows.data(), static_cast<int>(c.rows.size()), four);
@@ -80,8 +88,7 @@ TEST(TextureRows, BothWidthsGiveTheSameSumsBitForBit) {
 // clamped by the test's own arithmetic; point m of a row into accumulator m % 4, in order. The
 // sums are those bit for bit.
 TEST(TextureRows, EachAccumulatorIsItsPointsWeightedByTheKernelInOrder) {
-  const std::vector<float> texels = random_texels();
-  for (const Case& c : cases(texels, 7)) {
+  for (const Case& c : cases(7)) {
     TextureSums expected;
     for (const TextureRow& r : c.rows)
       for (int i = r.first, m = 0; i <= r.last; i += c.in.stride, ++m) {

@@ -6,6 +6,7 @@ add_library(fb76_renderer
   arithmetic.cpp
   avx2_lanes.cpp
   band_renderer.cpp
+  fragment_list.cpp
   fragment_shader.cpp
   bezier_patch.cpp
   camera.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/environment.hpp"
+#include "renderer/fragment_list.hpp"
 #include "renderer/fragment_shader.hpp"
 #include "renderer/ordered_work.hpp"
 #include "renderer/shading.hpp"
@@ -235,7 +236,7 @@ struct BandPatches::Work {
   std::uint64_t max_visits = 0;
   SubdivisionCounts counts;
   Fp11Errors errors;
-  std::vector<Fragment> fragments;
+  FragmentList fragments;  // written past the cache, published when made
   std::vector<Leaf> leaves;
 
   // Ready to be made again (renderer/ordered_work.hpp), keeping the lists' room.
@@ -255,11 +256,13 @@ struct BandPatches::Work {
 void BandPatches::record(const ScreenPatchEntry& patch, Work& work) const {
   subdivide(patch, work.max_visits, work.counts, work.errors, [&work](const Fragment& f) { work.fragments.push_back(f); },
             [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
+  work.fragments.publish();
 }
 
 void BandPatches::record(const SubdivisionPart& part, Work& work) const {
   subdivide_part(part, window_, clip_, work.max_visits, work.counts,
                  [&work](const Fragment& f) { work.fragments.push_back(f); }, scene_.scene.subdivision);
+  work.fragments.publish();
 }
 
 namespace {

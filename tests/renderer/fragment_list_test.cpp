@@ -1,0 +1,92 @@
+// A work's fragments (renderer/fragment_list.hpp), written past the cache: each reads back bit for
+// bit and in order, through the list's growth, after a clear that keeps the room, and on another
+// thread than the one that wrote it.
+#include "renderer/fragment_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+namespace fb76 {
+namespace {
+
+// A fragment every byte of which depends on k (corners with a fraction, so no two agree).
+Fragment numbered(int k) {
+  Fragment f{k, -k, 0.25 + k, 0.5 - k, 1e-3 * k, {}, {}};
+  for (int c = 0; c < 4; ++c) {
+    f.corner_xy[c] = Vec2(k + 0.125 * c, k - 0.0625 * c);
+    f.corner_uv[c] = Vec2(1.0 / (k + c + 1), -1.0 / (k + c + 2));
+  }
+  return f;
+}
+
+// Whether the list holds numbered(first) .. numbered(first + n - 1), bit for bit.
+::testing::AssertionResult holds(const FragmentList& list, int first, int n) {
+  if (list.size() != static_cast<std::size_t>(n)) return ::testing::AssertionFailure() << "size " << list.size();
+  int k = first;
+  for (const Fragment& f : list) {
+    const Fragment want = numbered(k);
+    if (std::memcmp(&f, &want, sizeof f) != 0) return ::testing::AssertionFailure() << "fragment " << k - first;
+    ++k;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(FragmentList, ReadsBackWhatWasPushedThroughItsGrowth) {
+  FragmentList list;
+  EXPECT_EQ(list.size(), 0u);
+  EXPECT_EQ(list.begin(), list.end());
+  constexpr int kMany = 3000;  // past the first room (256) several times
+  for (int k = 0; k < kMany; ++k) list.push_back(numbered(k));
+  list.publish();
+  EXPECT_TRUE(holds(list, 0, kMany));
+  EXPECT_GE(list.capacity(), list.size());
+  // A streaming store needs a vector's boundary: the list starts on a cache line.
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(list.begin()) % 64, 0u);
+}
+
+TEST(FragmentList, ClearKeepsTheRoomAndTheNextFragmentsReplaceTheOld) {
+  FragmentList list;
+  for (int k = 0; k < 1000; ++k) list.push_back(numbered(k));
+  const std::size_t room = list.capacity();
+  const Fragment* at = list.begin();
+  list.clear();
+  EXPECT_EQ(list.size(), 0u);
+  for (int k = 0; k < 10; ++k) list.push_back(numbered(5000 + k));
+  list.publish();
+  EXPECT_EQ(list.capacity(), room);
+  EXPECT_EQ(list.begin(), at);
+  EXPECT_TRUE(holds(list, 5000, 10));
+}
+
+// As the two-thread path uses it: filled and published on one thread, acquired and read on
+// another, again and again in the same room.
+TEST(FragmentList, WhatOneThreadPublishesAnotherReads) {
+  FragmentList list;
+  std::atomic<int> round{0};  // odd: being read
+  constexpr int kRounds = 50, kEach = 700;
+  std::vector<char> seen(kRounds, 0);
+  std::thread reader([&] {
+    for (int r = 0; r < kRounds; ++r) {
+      while (round.load(std::memory_order_acquire) != 2 * r + 1) std::this_thread::yield();
+      seen[static_cast<std::size_t>(r)] = holds(list, r * kEach, kEach) ? 1 : 0;
+      round.store(2 * r + 2, std::memory_order_release);
+    }
+  });
+  for (int r = 0; r < kRounds; ++r) {
+    while (round.load(std::memory_order_acquire) != 2 * r) std::this_thread::yield();
+    list.clear();
+    for (int k = 0; k < kEach; ++k) list.push_back(numbered(r * kEach + k));
+    list.publish();
+    round.store(2 * r + 1, std::memory_order_release);
+  }
+  reader.join();
+  for (int r = 0; r < kRounds; ++r) EXPECT_TRUE(seen[static_cast<std::size_t>(r)]) << "round " << r;
+}
+
+}  // namespace
+}  // namespace fb76

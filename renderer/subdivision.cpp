@@ -552,14 +552,15 @@ constexpr FloatOps kScannableOps = ops::compares(33) + FloatOps{.add = 1, .mul =
 // coordinate), the determinant and the inverse; of a centre's start, its offset and the map.
 constexpr FloatOps kAffineStartOps = 3 * FloatOps{.add = 6, .mul = 2} + FloatOps{.add = 1, .mul = 2, .div = 4};
 constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
-// Of the corners' hull: the box (six compares a coordinate), six lines' normals (two
-// differences), the other corners' sides (two differences, a dot product, two compares each),
-// and at most twelve edges' widenings (two sums, a product). Of a row: the box's two tests and
-// bounds, and for each edge (four on a convex quadrilateral) its bound on x (three sums, two
-// products, a division) and a compare; the conversions to columns.
-constexpr FloatOps kHullOps = ops::compares(12) +
-                              6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2))) +
-                              12 * FloatOps{.add = 2, .mul = 1};
+// Of the boundary's hull: the box of its 12 points (two compares a coordinate a point) and the
+// rounding, six lines' normals (two differences), the other corners' sides (two differences, a
+// dot product, two compares each); of each edge, the 12 points' reach past it (two differences,
+// a dot product, a compare each) and the rounding (two sums, a product). Of a row: the box's two
+// tests and bounds, and for each edge (four on a convex quadrilateral) its bound on x (three sums,
+// two products, a division) and a compare; the conversions to columns.
+constexpr FloatOps kHullOps = ops::compares(48) + FloatOps{.add = 4} +
+                              6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2)));
+constexpr FloatOps kHullEdgeOps = 12 * (FloatOps{.add = 3, .mul = 2} + ops::compares(1)) + FloatOps{.add = 2, .mul = 1};
 constexpr FloatOps kHullRowOps = ops::compares(6) + 4 * (FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2)) +
                                  ops::compares(3);
 // Of a solved centre's start for the one below it: the sum.
@@ -667,10 +668,9 @@ class Subdivider {
     }
     if (scan_ && b.x_max - b.x_min < Real(kScanSize) && b.y_max - b.y_min < Real(kScanSize)) {
       counts_.ops += kScannableOps;
-      Real flatness;
-      if (scannable(piece.net, screen, flatness)) {
+      if (scannable(piece.net, screen)) {
         ++counts_.scanned;
-        scan_centres(piece, centres, screen, flatness);
+        scan_centres(piece, centres, screen);
         return false;
       }
     }
@@ -854,13 +854,13 @@ class Subdivider {
   // started where the bilinear map puts the centre, instead of being split down to leaves under a
   // pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
   // still tile the parameter square, so the coverage is that of the leaves.
-  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real& flatness) const {
+  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s) const {
     if (clip_.perspective) {
       Real lo = net.p[0].w, hi = lo;
       for (const Vec4 q : net.p) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
       if (!(hi - lo <= lo * kScanWSpread)) return false;
     }
-    flatness = 0;
+    Real flatness = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const Vec2 d = s[4 * i + j] - bilinear(s, Vec2(Real(i) / 3, Real(j) / 3));
@@ -917,24 +917,30 @@ class Subdivider {
     std::array<Real, 4> inverse_;
   };
 
-  // Where a scanned piece's image can lie: within `widen` pixels each way (an L-infinity ball)
-  // of the convex hull of its corners. Every point of the image, a rational Bezier patch with
-  // positive weights (W > 0 on every visited piece), is a convex combination of the screen
-  // points of the net's control points; each of those lies within `flatness` each way of the
-  // bilinear map of the corners at its own parameters (what scannable() measured), and every
-  // point of that map is a convex combination of the corners. So a centre outside the widened
-  // hull, `flatness` and a hundredth of a pixel for the rounding, is no point of the piece.
-  class CornerHull {
+  // Where a scanned piece's image can lie: in the convex hull of the screen points of the 12
+  // control points of its boundary, or within a hundredth of a pixel of it (for the rounding).
+  // The piece cannot fold (folds_nowhere), so its Jacobian keeps one sign and a centre has as
+  // many preimages as the image of the square's boundary winds round it. Each side of that
+  // boundary is a rational Bezier curve with positive weights (W > 0 on every visited piece): it
+  // lies in the convex hull of its four control points' screen points, and can be moved within
+  // that hull onto its chord, the corners' edge, without passing over a centre outside. Round a
+  // centre outside the hull of the 12 points the boundary then winds as the corners'
+  // quadrilateral does, which is not at all: the centre is no point of the piece. The interior
+  // control points, which bulge most, do not count. The hull is held by the lines of the
+  // corners' hull, each moved out past the farthest of the 12 points, and by their box.
+  class BoundaryHull {
    public:
-    CornerHull(const std::array<Vec2, 16>& s, Real widen) : widen_(widen) {
+    explicit BoundaryHull(const std::array<Vec2, 16>& s) {
       const std::array<Vec2, 4> p = {s[0], s[3], s[15], s[12]};
-      lo_ = hi_ = p[0];
-      for (const Vec2 q : p) {
+      const std::array<Vec2, 12> boundary = {s[0], s[1], s[2], s[3], s[7], s[11], s[15], s[14], s[13], s[12], s[8], s[4]};
+      lo_ = hi_ = boundary[0];
+      for (const Vec2 q : boundary) {
         lo_ = Vec2(std::min(lo_.x, q.x), std::min(lo_.y, q.y));
         hi_ = Vec2(std::max(hi_.x, q.x), std::max(hi_.y, q.y));
       }
-      // The hull's edges are among the six lines through two corners: those with the other two
-      // on one side (or on the line), each kept with its normal pointing away from them.
+      lo_ -= Vec2(kRounding), hi_ += Vec2(kRounding);
+      // The corners' hull's edges are among the six lines through two corners: those with the
+      // other two on one side (or on the line), each kept with its normal pointing away from them.
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
           const Vec2 n(p[i].y - p[j].y, p[j].x - p[i].x);
@@ -945,19 +951,20 @@ class Subdivider {
             const Real d = dot(n, p[k] - p[i]);
             below = std::min(below, d), above = std::max(above, d);
           }
-          if (above <= 0) edges_[edges_n_++] = Edge{n, p[i], widen * (abs(n.x) + abs(n.y))};
-          if (below >= 0) edges_[edges_n_++] = Edge{-n, p[i], widen * (abs(n.x) + abs(n.y))};
+          if (above <= 0) add_edge(n, p[i], boundary);
+          if (below >= 0) add_edge(-n, p[i], boundary);
         }
     }
+    int edges() const { return edges_n_; }
     // The columns first .. last of [x_first, x_last] whose centres on the row at height cy it
     // holds: on that row each edge bounds the centres' x from one side.
     struct Columns {
       int first, last;
     };
     Columns row(Real cy, int x_first, int x_last) const {
-      if (cy < lo_.y - widen_ || cy > hi_.y + widen_) return {x_first, x_first - 1};
+      if (cy < lo_.y || cy > hi_.y) return {x_first, x_first - 1};
       // Within a column of the box's: the bounds may be huge where an edge is nearly level.
-      Real lo = std::max(lo_.x - widen_, Real(x_first) - 1), hi = std::min(hi_.x + widen_, Real(x_last) + 2);
+      Real lo = std::max(lo_.x, Real(x_first) - 1), hi = std::min(hi_.x, Real(x_last) + 2);
       for (int e = 0; e < edges_n_; ++e) {
         // normal . (c - point) <= reach, for c = (x, cy): normal.x x <= b.
         const Edge& g = edges_[e];
@@ -971,11 +978,20 @@ class Subdivider {
     }
 
    private:
+    static constexpr Real kRounding = 0.01;  // pixels, each way
     struct Edge {
       Vec2 normal, point;
-      Real reach;  // how far past the edge the widening reaches, along the normal (unnormalized)
+      Real reach;  // how far past the line the hull reaches, along the normal (unnormalized)
     };
-    Real widen_;
+    // The line n . (q - point) = 0 moved out to the farthest boundary point, and by the rounding
+    // each way (an L-infinity ball of kRounding reaches kRounding (|n.x| + |n.y|) along n).
+    void add_edge(Vec2 n, Vec2 point, const std::array<Vec2, 12>& boundary) {
+      const Real base = n.x * point.x + n.y * point.y;
+      Real far = base;
+      for (const Vec2 q : boundary) far = std::max(far, n.x * q.x + n.y * q.y);
+      const Real reach = far - base;
+      edges_[edges_n_++] = Edge{n, point, reach + kRounding * (abs(n.x) + abs(n.y))};
+    }
     Vec2 lo_, hi_;
     std::array<Edge, 12> edges_;
     int edges_n_ = 0;
@@ -990,11 +1006,12 @@ class Subdivider {
     Vec2 start;
   };
 
-  void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen, Real flatness) {
+  void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen) {
     // Named one by one, not bound as a structure: the lambda below uses x_first.
     const int x_first = centres.x_first, x_last = centres.x_last, y_first = centres.y_first, y_last = centres.y_last;
-    counts_.ops += kCentreRangeOps + kHullOps + kAffineStartOps + PowerNet::kConversionOps;
-    const CornerHull hull(screen, flatness + Real(0.01));
+    const BoundaryHull hull(screen);
+    counts_.ops += kCentreRangeOps + kHullOps + std::uint64_t(hull.edges()) * kHullEdgeOps + kAffineStartOps +
+                   PowerNet::kConversionOps;
     const AffineStart affine(screen);
     PowerNet net(piece.net);
     ScanLanes lanes(net);
@@ -1019,7 +1036,7 @@ class Subdivider {
     counts_.ops += std::uint64_t(y_last - y_first + 1) * kHullRowOps;
     for (int y = y_first; y <= y_last; ++y) {
       // Of the other centres no point of the piece comes near.
-      const CornerHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);
+      const BoundaryHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);
       for (int x = near.first; x <= near.last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
         // Newton starts from the centre above where it was solved in this piece, else from the

@@ -534,12 +534,17 @@ constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 1
                                   FloatOps{.add = 1};
 
 // The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
-// bilinear map of their corners, whose W varies by at most kScanWSpread (the image is then that
-// of the projected net to well under a pixel). Half a pixel: the map of the corners then puts a
-// centre close enough to its preimage for Newton on the piece's own net to reach it in a few
-// steps (1/8 until the fragments' footprints were taken at their solutions rather than where
-// Newton last stepped, which tied the textured pictures to the start).
+// bilinear map of their corners (or kScanFlatPerPixel of their extent, where that is more), whose
+// W varies by at most kScanWSpread (the image is then that of the projected net to well under a
+// pixel). Half a pixel: the map of the corners then puts a centre close enough to its preimage
+// for Newton on the piece's own net to reach it in a few steps (1/8 until the fragments'
+// footprints were taken at their solutions rather than where Newton last stepped, which tied the
+// textured pictures to the start). An eighth of the extent: a start off by that share of the
+// square lands Newton's first step within about 4 (1/8)^3, a 128th of the square, of the
+// solution, far inside kStepInPiece; a larger piece saves visits and first rows (since
+// 2026-12-24, with the hull of the boundary, which the flatness no longer widens).
 constexpr Real kScanFlat = 0.5;
+constexpr Real kScanFlatPerPixel = 1.0 / 8;
 constexpr Real kScanWSpread = 1.0 / 16;
 // Of the test: W's spread (16 points, two compares each, a difference, a product, a compare); the
 // flatness (16 bilinear points, each 8 products and 6 sums, 2 differences and 2 compares); the
@@ -668,7 +673,7 @@ class Subdivider {
     }
     if (scan_ && b.x_max - b.x_min < Real(kScanSize) && b.y_max - b.y_min < Real(kScanSize)) {
       counts_.ops += kScannableOps;
-      if (scannable(piece.net, screen)) {
+      if (scannable(piece.net, screen, std::max(b.x_max - b.x_min, b.y_max - b.y_min))) {
         ++counts_.scanned;
         scan_centres(piece, centres, screen);
         return false;
@@ -854,7 +859,7 @@ class Subdivider {
   // started where the bilinear map puts the centre, instead of being split down to leaves under a
   // pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
   // still tile the parameter square, so the coverage is that of the leaves.
-  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s) const {
+  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real extent) const {
     if (clip_.perspective) {
       Real lo = net.p[0].w, hi = lo;
       for (const Vec4 q : net.p) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
@@ -866,7 +871,7 @@ class Subdivider {
         const Vec2 d = s[4 * i + j] - bilinear(s, Vec2(Real(i) / 3, Real(j) / 3));
         flatness = std::max(flatness, std::max(abs(d.x), abs(d.y)));
       }
-    return flatness <= kScanFlat && folds_nowhere(s);
+    return flatness <= std::max(kScanFlat, extent * kScanFlatPerPixel) && folds_nowhere(s);
   }
 
   // The control polygon's edges along u all lie within 45 degrees of the mean u direction U, in the

@@ -28,7 +28,7 @@ inline constexpr int kNewtonStarts = 5;
 inline constexpr int kNewtonSteps = 40;
 // The direct scan (renderer/subdivision_end.hpp) takes pieces whose screen box is under this many
 // pixels each way: at most (kScanSize + 1)^2 centres, each one Newton start.
-inline constexpr int kScanSize = 16;
+inline constexpr int kScanSize = 32;
 
 // The visits a render may make from its shared pool (its picture's pixels times the rate).
 constexpr std::uint64_t visit_pool(int width, int height) {

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <optional>
+#include <span>
 #include <thread>
+#include <vector>
 
 namespace fb76 {
 namespace {
@@ -148,6 +151,49 @@ TEST(Memory, AnotherThreadReadsWholeWordsWhileOneWrites) {
       m.write_word(a, round % 2 ? 0xFFFF : 0);
       m.write_word(a, 0x00FF, 0x00FF);
     }
+  done = true;
+  reader.join();
+}
+
+// Runs are kept four words to a host word: a run from any word, of any length, writes exactly
+// its words and reads them back, word for word as single cycles would, and leaves its
+// neighbours as they were.
+TEST(Memory, RunsFromAnyWordOfAnyLengthTouchOnlyTheirWords) {
+  for (WordIndex start = 0; start < 8; ++start)
+    for (std::size_t length = 0; length < 14; ++length) {
+      Memory m(24);
+      for (WordIndex i = 0; i < 24; ++i) m.poke(i, static_cast<std::uint16_t>(0xA000 + i));
+      std::vector<std::uint16_t> run(length);
+      for (std::size_t k = 0; k < length; ++k) run[k] = static_cast<std::uint16_t>(0x1000 * (k % 8) + 0x11 * k + 1);
+      m.write_run(2 * start, run);
+      for (WordIndex i = 0; i < 24; ++i) {
+        const bool in_run = i >= start && i < start + length;
+        const std::uint16_t want = in_run ? run[i - start] : static_cast<std::uint16_t>(0xA000 + i);
+        ASSERT_EQ(m.peek(i), want) << "start " << start << " length " << length << " word " << i;
+      }
+      std::vector<std::uint16_t> back(length + 2, 0xDEAD);
+      m.read_run(2 * start, std::span(back).first(length));
+      for (std::size_t k = 0; k < length; ++k) ASSERT_EQ(back[k], run[k]) << "start " << start << " word " << k;
+      EXPECT_EQ(back[length], 0xDEAD);  // nothing read past the run
+      EXPECT_EQ(m.counters().word_writes, length);
+      EXPECT_EQ(m.counters().word_reads, length);
+    }
+}
+
+// The same of runs: a reader sees each word of a run either old or new.
+TEST(Memory, AnotherThreadReadsWholeWordsWhileRunsAreWritten) {
+  Memory m(1024);
+  std::atomic<bool> done{false};
+  std::thread reader([&] {
+    while (!done.load()) {
+      for (WordIndex i = 0; i < 1024; ++i) {
+        const std::uint16_t w = m.peek(i);
+        ASSERT_TRUE(w == 0 || w == 0xFFFF || w == 0x0F0F) << w;
+      }
+    }
+  });
+  const std::vector<std::uint16_t> ones(1021, 0xFFFF), mixed(1021, 0x0F0F);
+  for (int round = 0; round < 400; ++round) m.write_run(2 * static_cast<ByteAddress>(round % 3), round % 2 ? ones : mixed);
   done = true;
   reader.join();
 }

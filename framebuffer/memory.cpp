@@ -22,8 +22,8 @@ BusTimeoutTrap::BusTimeoutTrap(ByteAddress address)
     : MemoryTrap("bus-timeout trap: no memory at byte address " + octal(address), address) {}
 
 Memory::Memory(std::size_t words)
-    : size_words_(words), quads_(std::make_unique<std::atomic<std::uint64_t>[]>((words + 3) / 4)) {
-  for (std::size_t q = 0; q < (words + 3) / 4; ++q) quads_[q].store(0, relaxed);
+    : size_words_(words), words_(std::make_unique<std::atomic<std::uint16_t>[]>(words)) {
+  for (std::size_t i = 0; i < words; ++i) words_[i].store(0, relaxed);
 }
 
 std::uint8_t Memory::read_byte(ByteAddress address) {
@@ -39,12 +39,12 @@ void Memory::write_byte(ByteAddress address, std::uint8_t value) {
 
 std::uint16_t Memory::peek(WordIndex index) const {
   if (index >= size_words_) throw BusTimeoutTrap(index * 2);
-  return word_at(index);
+  return words_[index].load(relaxed);
 }
 
 void Memory::poke(WordIndex index, std::uint16_t value) {
   if (index >= size_words_) throw BusTimeoutTrap(index * 2);
-  set_word(index, value);
+  words_[index].store(value, relaxed);
 }
 
 MemoryCounters Memory::counters() const {

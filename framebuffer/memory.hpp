@@ -50,12 +50,9 @@ struct MemoryCounters {
   std::uint64_t word_writes = 0;
 };
 
-// One writer thread (the renderer, or the viewer while it holds the renderer at a write) and any
-// number of reader threads (the viewer). The words are kept four to a relaxed 64-bit atomic, so
-// a concurrent reader sees each word either old or new (no data race) and may see a torn
-// picture, as a real display would. The writer changes a word by rewriting its four, and moves
-// a run (a band's clear or spool) four words a host cycle: a run one word at a time was a
-// twentieth of the plain teapot's time (docs/benchmarks.md, 2026-12-24).
+// One writer thread (the renderer) and any number of reader threads (the viewer). Words are
+// relaxed atomics, so a concurrent reader sees each word either old or new (no data race) and
+// may see a torn picture, as a real display would.
 class Memory {
  public:
   explicit Memory(std::size_t words = kUtahMemoryWords);
@@ -71,8 +68,7 @@ class Memory {
   void write_byte(ByteAddress address, std::uint8_t value);
 
   // Looking at the memory from outside the machine (viewer, dumps): not a bus cycle, not
-  // counted. A peek is safe from any thread; a poke is a write, made by the one writer (the
-  // render thread, or another while the render is held at a write or not running).
+  // counted, safe from any thread.
   std::uint16_t peek(WordIndex index) const;
   void poke(WordIndex index, std::uint16_t value);
 
@@ -99,12 +95,9 @@ class Memory {
  private:
   WordIndex checked_index(ByteAddress address) const;
   void count(std::atomic<std::uint64_t>& counter);
-  // Word i is bits 16 (i % 4) .. 16 (i % 4) + 15 of quad i / 4.
-  std::uint16_t word_at(WordIndex i) const;
-  void set_word(WordIndex i, std::uint16_t value);  // the one writer only
 
   std::size_t size_words_;
-  std::unique_ptr<std::atomic<std::uint64_t>[]> quads_;
+  std::unique_ptr<std::atomic<std::uint16_t>[]> words_;
   std::atomic<std::uint64_t> reads_{0};
   std::atomic<std::uint64_t> writes_{0};
   BusMonitor* monitor_ = nullptr;
@@ -134,44 +127,20 @@ inline void Memory::read_run(ByteAddress first, std::span<std::uint16_t> words) 
   for (std::size_t k = 0; k < words.size(); ++k) words[k] = read_word(first + 2 * static_cast<ByteAddress>(k));
 }
 
-inline std::uint16_t Memory::word_at(WordIndex i) const {
-  return static_cast<std::uint16_t>(quads_[i / 4].load(std::memory_order_relaxed) >> (16 * (i % 4)));
-}
-
-inline void Memory::set_word(WordIndex i, std::uint16_t value) {
-  std::atomic<std::uint64_t>& quad = quads_[i / 4];
-  const unsigned shift = 16 * (i % 4);
-  const std::uint64_t others = quad.load(std::memory_order_relaxed) & ~(std::uint64_t{0xFFFF} << shift);
-  quad.store(others | std::uint64_t{value} << shift, std::memory_order_relaxed);
-}
-
 inline void Memory::write_block(ByteAddress first, std::span<const std::uint16_t> words) {
   if (words.empty()) return;
   checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));  // the last word
   if (monitor_) monitor_->before_write_run(first, words.size());
-  const WordIndex start = checked_index(first);
-  std::size_t k = 0;
-  for (; k < words.size() && (start + k) % 4 != 0; ++k) set_word(static_cast<WordIndex>(start + k), words[k]);
-  for (; words.size() - k >= 4; k += 4) {
-    const std::uint64_t quad = std::uint64_t{words[k]} | std::uint64_t{words[k + 1]} << 16 |
-                               std::uint64_t{words[k + 2]} << 32 | std::uint64_t{words[k + 3]} << 48;
-    quads_[(start + k) / 4].store(quad, std::memory_order_relaxed);
-  }
-  for (; k < words.size(); ++k) set_word(static_cast<WordIndex>(start + k), words[k]);
+  std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
+  for (const std::uint16_t w : words) (at++)->store(w, std::memory_order_relaxed);
   writes_.store(writes_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);
 }
 
 inline void Memory::read_block(ByteAddress first, std::span<std::uint16_t> words) {
   if (words.empty()) return;
   checked_index(first + 2 * static_cast<ByteAddress>(words.size() - 1));
-  const WordIndex start = checked_index(first);
-  std::size_t k = 0;
-  for (; k < words.size() && (start + k) % 4 != 0; ++k) words[k] = word_at(static_cast<WordIndex>(start + k));
-  for (; words.size() - k >= 4; k += 4) {
-    const std::uint64_t quad = quads_[(start + k) / 4].load(std::memory_order_relaxed);
-    for (std::size_t j = 0; j < 4; ++j) words[k + j] = static_cast<std::uint16_t>(quad >> (16 * j));
-  }
-  for (; k < words.size(); ++k) words[k] = word_at(static_cast<WordIndex>(start + k));
+  const std::atomic<std::uint16_t>* at = &words_[checked_index(first)];
+  for (std::uint16_t& w : words) w = (at++)->load(std::memory_order_relaxed);
   reads_.store(reads_.load(std::memory_order_relaxed) + words.size(), std::memory_order_relaxed);
 }
 
@@ -183,7 +152,7 @@ inline void Memory::count(std::atomic<std::uint64_t>& counter) {
 inline std::uint16_t Memory::read_word(ByteAddress address) {
   const WordIndex i = checked_index(address);
   count(reads_);
-  const std::uint16_t word = word_at(i);
+  const std::uint16_t word = words_[i].load(std::memory_order_relaxed);
   if (monitor_) monitor_->after_read(address, word);
   return word;
 }
@@ -194,16 +163,12 @@ inline void Memory::write_word(ByteAddress address, std::uint16_t value, std::ui
     return static_cast<std::uint16_t>((old & ~lane_mask) | (value & lane_mask));
   };
   if (monitor_) {
-    const std::uint16_t old = word_at(i);
+    const std::uint16_t old = words_[i].load(std::memory_order_relaxed);
     monitor_->before_write(address, old, merged(old));
   }
   count(writes_);
   // Loaded (again) after the monitor: the viewer may deposit a word while it holds the write.
-  std::atomic<std::uint64_t>& quad = quads_[i / 4];
-  const unsigned shift = 16 * (i % 4);
-  const std::uint64_t lanes = std::uint64_t{lane_mask} << shift;
-  quad.store((quad.load(std::memory_order_relaxed) & ~lanes) | (std::uint64_t{value} << shift & lanes),
-             std::memory_order_relaxed);
+  words_[i].store(merged(words_[i].load(std::memory_order_relaxed)), std::memory_order_relaxed);
 }
 
 }  // namespace fb76

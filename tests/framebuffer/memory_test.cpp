@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <thread>
@@ -133,31 +135,37 @@ TEST(Memory, CountsEveryWordCycleIncludingByteCycles) {
   EXPECT_EQ(m.counters().word_reads, 0u);
 }
 
-// Run under ThreadSanitizer this proves the concurrent reads race-free; in any build it proves a
-// reader sees each word either old or new, never a mix.
-TEST(Memory, AnotherThreadReadsWholeWordsWhileOneWrites) {
-  Memory m;
+// Reads the first 1024 words on another thread, again and again, while `write` runs: each word
+// it sees must be one of `allowed`. Under ThreadSanitizer this also proves the reads race-free.
+template <class Write>
+void each_word_seen_is_one_of(const Memory& m, std::initializer_list<std::uint16_t> allowed, const Write& write) {
   std::atomic<bool> done{false};
   std::thread reader([&] {
-    while (!done.load()) {
+    while (!done.load())
       for (WordIndex i = 0; i < 1024; ++i) {
         const std::uint16_t w = m.peek(i);
-        ASSERT_TRUE(w == 0 || w == 0xFFFF || w == 0x00FF) << w;
+        ASSERT_NE(std::find(allowed.begin(), allowed.end(), w), allowed.end()) << w;
       }
-    }
   });
-  for (int round = 0; round < 200; ++round)
-    for (ByteAddress a = 0; a < 2048; a += 2) {
-      m.write_word(a, round % 2 ? 0xFFFF : 0);
-      m.write_word(a, 0x00FF, 0x00FF);
-    }
+  write();
   done = true;
   reader.join();
 }
 
-// Runs are kept four words to a host word: a run from any word, of any length, writes exactly
-// its words and reads them back, word for word as single cycles would, and leaves its
-// neighbours as they were.
+// A reader sees each word either old or new, never a mix.
+TEST(Memory, AnotherThreadReadsWholeWordsWhileOneWrites) {
+  Memory m;
+  each_word_seen_is_one_of(m, {0, 0xFFFF, 0x00FF}, [&] {
+    for (int round = 0; round < 200; ++round)
+      for (ByteAddress a = 0; a < 2048; a += 2) {
+        m.write_word(a, round % 2 ? 0xFFFF : 0);
+        m.write_word(a, 0x00FF, 0x00FF);
+      }
+  });
+}
+
+// A run from any word, of any length, writes exactly its words and reads them back, word for
+// word as single cycles would, and leaves its neighbours as they were.
 TEST(Memory, RunsFromAnyWordOfAnyLengthTouchOnlyTheirWords) {
   for (WordIndex start = 0; start < 8; ++start)
     for (std::size_t length = 0; length < 14; ++length) {
@@ -183,19 +191,11 @@ TEST(Memory, RunsFromAnyWordOfAnyLengthTouchOnlyTheirWords) {
 // The same of runs: a reader sees each word of a run either old or new.
 TEST(Memory, AnotherThreadReadsWholeWordsWhileRunsAreWritten) {
   Memory m(1024);
-  std::atomic<bool> done{false};
-  std::thread reader([&] {
-    while (!done.load()) {
-      for (WordIndex i = 0; i < 1024; ++i) {
-        const std::uint16_t w = m.peek(i);
-        ASSERT_TRUE(w == 0 || w == 0xFFFF || w == 0x0F0F) << w;
-      }
-    }
-  });
   const std::vector<std::uint16_t> ones(1021, 0xFFFF), mixed(1021, 0x0F0F);
-  for (int round = 0; round < 400; ++round) m.write_run(2 * static_cast<ByteAddress>(round % 3), round % 2 ? ones : mixed);
-  done = true;
-  reader.join();
+  each_word_seen_is_one_of(m, {0, 0xFFFF, 0x0F0F}, [&] {
+    for (int round = 0; round < 400; ++round)
+      m.write_run(2 * static_cast<ByteAddress>(round % 3), round % 2 ? ones : mixed);
+  });
 }
 
 }  // namespace

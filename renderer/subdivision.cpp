@@ -534,17 +534,21 @@ constexpr FloatOps kEmitLeafOps = kNetEvaluateOps + FloatOps{.add = 12, .mul = 1
                                   FloatOps{.add = 1};
 
 // The direct scan: pieces under kScanSize pixels each way, within kScanFlat pixels of the
-// bilinear map of their corners (or kScanFlatPerPixel of their extent, where that is more), whose
-// W varies by at most kScanWSpread (the image is then that of the projected net to well under a
-// pixel). Half a pixel: the map of the corners then puts a centre close enough to its preimage
-// for Newton on the piece's own net to reach it in a few steps (1/8 until the fragments'
-// footprints were taken at their solutions rather than where Newton last stepped, which tied the
-// textured pictures to the start). An eighth of the extent: a start off by that share of the
-// square lands Newton's first step within about 4 (1/8)^3, a 128th of the square, of the
-// solution, far inside kStepInPiece; a larger piece saves visits and first rows (since
-// 2026-12-24, with the hull of the boundary, which the flatness no longer widens).
+// bilinear map of their corners (or kScanFlatPerExtent of their extent, where that is more),
+// whose W varies by at most kScanWSpread (the image then differs little from the polynomial
+// patch of the projected control points, on which the fold test and the starts are reckoned).
+// Half a pixel: the map of the corners then puts a centre close enough to its preimage for
+// Newton on the piece's own net to reach it in a few steps (1/8 until the fragments' footprints
+// were taken at their solutions rather than where Newton last stepped, which tied the textured
+// pictures to the start). An eighth of the extent (since 2026-12-24, when the flatness stopped
+// widening the centres tried): by the usual estimate of a Newton step, whose error is about the
+// square of the start's times the curvature over the slope, a start off by that share of the
+// square lands within about a hundredth of it of the solution, far inside kStepInPiece. That is
+// an estimate, not a bound; the half pixel already let a piece a pixel or two across start a
+// larger share away. Every fixture's picture, and the coverage the DirectScan tests compare
+// with the pixel subdivision's on 200 random patches, stayed the same.
 constexpr Real kScanFlat = 0.5;
-constexpr Real kScanFlatPerPixel = 1.0 / 8;
+constexpr Real kScanFlatPerExtent = 1.0 / 8;
 constexpr Real kScanWSpread = 1.0 / 16;
 // Of the test: W's spread (16 points, two compares each, a difference, a product, a compare); the
 // flatness (16 bilinear points, each 8 products and 6 sums, 2 differences and 2 compares); the
@@ -557,15 +561,15 @@ constexpr FloatOps kScannableOps = ops::compares(33) + FloatOps{.add = 1, .mul =
 // coordinate), the determinant and the inverse; of a centre's start, its offset and the map.
 constexpr FloatOps kAffineStartOps = 3 * FloatOps{.add = 6, .mul = 2} + FloatOps{.add = 1, .mul = 2, .div = 4};
 constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
-// Of the boundary's hull: the box of its 12 points (two compares a coordinate a point) and the
+// Of the net's hull: the box of its 16 points (two compares a coordinate a point) and the
 // rounding, six lines' normals (two differences), the other corners' sides (two differences, a
-// dot product, two compares each); of each edge, the 12 points' reach past it (two differences,
-// a dot product, a compare each) and the rounding (two sums, a product). Of a row: the box's two
-// tests and bounds, and for each edge (four on a convex quadrilateral) its bound on x (three sums,
-// two products, a division) and a compare; the conversions to columns.
-constexpr FloatOps kHullOps = ops::compares(48) + FloatOps{.add = 4} +
+// dot product, two compares each); of each edge, the line's offset and each point's (a dot
+// product and a compare), the reach (a difference) and the rounding (two sums, a product). Of a
+// row: the box's two tests and bounds, and for each edge (four on a convex quadrilateral) its
+// bound on x (three sums, two products, a division) and a compare; the conversions to columns.
+constexpr FloatOps kHullOps = ops::compares(64) + FloatOps{.add = 4} +
                               6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2)));
-constexpr FloatOps kHullEdgeOps = 12 * (FloatOps{.add = 3, .mul = 2} + ops::compares(1)) + FloatOps{.add = 2, .mul = 1};
+constexpr FloatOps kHullEdgeOps = 17 * FloatOps{.add = 1, .mul = 2} + ops::compares(16) + FloatOps{.add = 4, .mul = 1};
 constexpr FloatOps kHullRowOps = ops::compares(6) + 4 * (FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2)) +
                                  ops::compares(3);
 // Of a solved centre's start for the one below it: the sum.
@@ -854,10 +858,11 @@ class Subdivider {
   int waiting_n_ = 0;
 #endif
 
-  // The direct scan: a piece a few pixels across whose image is within kScanFlat of the bilinear
-  // map of its corners and cannot fold has each centre's preimage found by Newton on its own net,
-  // started where the bilinear map puts the centre, instead of being split down to leaves under a
-  // pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
+  // The direct scan: a piece under kScanSize pixels across (`extent`, the larger side of its
+  // screen box) whose image is near the bilinear map of its corners (kScanFlat, or
+  // kScanFlatPerExtent of the extent) and cannot fold has each centre's preimage found by Newton
+  // on its own net, started near where that map puts the centre, instead of being split down to
+  // leaves under a pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
   // still tile the parameter square, so the coverage is that of the leaves.
   bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real extent) const {
     if (clip_.perspective) {
@@ -871,7 +876,7 @@ class Subdivider {
         const Vec2 d = s[4 * i + j] - bilinear(s, Vec2(Real(i) / 3, Real(j) / 3));
         flatness = std::max(flatness, std::max(abs(d.x), abs(d.y)));
       }
-    return flatness <= std::max(kScanFlat, extent * kScanFlatPerPixel) && folds_nowhere(s);
+    return flatness <= std::max(kScanFlat, extent * kScanFlatPerExtent) && folds_nowhere(s);
   }
 
   // The control polygon's edges along u all lie within 45 degrees of the mean u direction U, in the
@@ -922,24 +927,21 @@ class Subdivider {
     std::array<Real, 4> inverse_;
   };
 
-  // Where a scanned piece's image can lie: in the convex hull of the screen points of the 12
-  // control points of its boundary, or within a hundredth of a pixel of it (for the rounding).
-  // The piece cannot fold (folds_nowhere), so its Jacobian keeps one sign and a centre has as
-  // many preimages as the image of the square's boundary winds round it. Each side of that
-  // boundary is a rational Bezier curve with positive weights (W > 0 on every visited piece): it
-  // lies in the convex hull of its four control points' screen points, and can be moved within
-  // that hull onto its chord, the corners' edge, without passing over a centre outside. Round a
-  // centre outside the hull of the 12 points the boundary then winds as the corners'
-  // quadrilateral does, which is not at all: the centre is no point of the piece. The interior
-  // control points, which bulge most, do not count. The hull is held by the lines of the
-  // corners' hull, each moved out past the farthest of the 12 points, and by their box.
-  class BoundaryHull {
+  // Where a scanned piece's image can lie: in the convex hull of the screen points of its net's
+  // 16 control points, or within a hundredth of a pixel of it (for the rounding). The image is a
+  // rational Bezier patch with positive weights (W > 0 on every visited piece), so each of its
+  // points is a convex combination of those screen points. The hull is held by the lines of the
+  // corners' hull, each moved out past the farthest of the 16 points, and by their box: each of
+  // those half-planes holds all 16 points, so their intersection holds the hull. Until
+  // 2026-12-24 (`CornerHull`) the corners' hull was widened each way by the flatness instead,
+  // the farthest any point lies from the corners' bilinear map, which also counted how far a
+  // point lies along an edge rather than out of it.
+  class NetHull {
    public:
-    explicit BoundaryHull(const std::array<Vec2, 16>& s) {
+    explicit NetHull(const std::array<Vec2, 16>& s) {
       const std::array<Vec2, 4> p = {s[0], s[3], s[15], s[12]};
-      const std::array<Vec2, 12> boundary = {s[0], s[1], s[2], s[3], s[7], s[11], s[15], s[14], s[13], s[12], s[8], s[4]};
-      lo_ = hi_ = boundary[0];
-      for (const Vec2 q : boundary) {
+      lo_ = hi_ = s[0];
+      for (const Vec2 q : s) {
         lo_ = Vec2(std::min(lo_.x, q.x), std::min(lo_.y, q.y));
         hi_ = Vec2(std::max(hi_.x, q.x), std::max(hi_.y, q.y));
       }
@@ -956,8 +958,8 @@ class Subdivider {
             const Real d = dot(n, p[k] - p[i]);
             below = std::min(below, d), above = std::max(above, d);
           }
-          if (above <= 0) add_edge(n, p[i], boundary);
-          if (below >= 0) add_edge(-n, p[i], boundary);
+          if (above <= 0) add_edge(n, p[i], s);
+          if (below >= 0) add_edge(-n, p[i], s);
         }
     }
     int edges() const { return edges_n_; }
@@ -988,14 +990,13 @@ class Subdivider {
       Vec2 normal, point;
       Real reach;  // how far past the line the hull reaches, along the normal (unnormalized)
     };
-    // The line n . (q - point) = 0 moved out to the farthest boundary point, and by the rounding
+    // The line n . q = n . point moved out to the farthest of the points, and by the rounding
     // each way (an L-infinity ball of kRounding reaches kRounding (|n.x| + |n.y|) along n).
-    void add_edge(Vec2 n, Vec2 point, const std::array<Vec2, 12>& boundary) {
+    void add_edge(Vec2 n, Vec2 point, const std::array<Vec2, 16>& points) {
       const Real base = n.x * point.x + n.y * point.y;
       Real far = base;
-      for (const Vec2 q : boundary) far = std::max(far, n.x * q.x + n.y * q.y);
-      const Real reach = far - base;
-      edges_[edges_n_++] = Edge{n, point, reach + kRounding * (abs(n.x) + abs(n.y))};
+      for (const Vec2 q : points) far = std::max(far, n.x * q.x + n.y * q.y);
+      edges_[edges_n_++] = Edge{n, point, far - base + kRounding * (abs(n.x) + abs(n.y))};
     }
     Vec2 lo_, hi_;
     std::array<Edge, 12> edges_;
@@ -1014,7 +1015,7 @@ class Subdivider {
   void scan_centres(const Piece& piece, const CentreRange& centres, const std::array<Vec2, 16>& screen) {
     // Named one by one, not bound as a structure: the lambda below uses x_first.
     const int x_first = centres.x_first, x_last = centres.x_last, y_first = centres.y_first, y_last = centres.y_last;
-    const BoundaryHull hull(screen);
+    const NetHull hull(screen);
     counts_.ops += kCentreRangeOps + kHullOps + std::uint64_t(hull.edges()) * kHullEdgeOps + kAffineStartOps +
                    PowerNet::kConversionOps;
     const AffineStart affine(screen);
@@ -1041,7 +1042,7 @@ class Subdivider {
     counts_.ops += std::uint64_t(y_last - y_first + 1) * kHullRowOps;
     for (int y = y_first; y <= y_last; ++y) {
       // Of the other centres no point of the piece comes near.
-      const BoundaryHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);
+      const NetHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);
       for (int x = near.first; x <= near.last; ++x) {
         const Vec2 c(x + 0.5, y + 0.5);
         // Newton starts from the centre above where it was solved in this piece, else from the

@@ -98,14 +98,15 @@ TEST(DirectScan, CoversTheSameCentresAtTheSamePointsOnFourScenes) {
 
 // Random patches under perspective: a grid of control points 30 to 130 pixels across, sheared,
 // twisted and bulged by up to a few pixels, a third of them folded over, each at its own eye
-// depth changing by up to a fifth across it. The scan skips a centre only where its pieces' hulls
-// say no point of them comes near (renderer/subdivision.cpp, CornerHull), and starts Newton
-// from guesses; any centre so lost, or found twice, shows here.
+// depth changing by up to a fifth across it, along u, along v and with their product (so that W
+// is not a product of a function of u and one of v). The scan skips a centre only where its
+// pieces' hulls say no point of them comes near (renderer/subdivision.cpp, NetHull), and starts
+// Newton from guesses; any centre so lost, or found twice, shows here.
 ScreenPatch random_patch(std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
   const double size = 30 + 100 * unit(rng), x0 = 100 + 250 * unit(rng), y0 = 100 + 250 * unit(rng);
   const double shear = 0.6 * sym(rng), twist = 0.4 * sym(rng), bulge = 6 * sym(rng), depth = 20 + 30 * unit(rng);
-  const double tilt_u = 0.2 * sym(rng), tilt_v = 0.2 * sym(rng);
+  const double tilt_u = 0.2 * sym(rng), tilt_v = 0.2 * sym(rng), tilt_uv = 0.2 * sym(rng);
   const double fold = unit(rng) < 0.3 ? 1.5 : 0;  // x then turns back at u = 1/3: a fold on screen
   ScreenPatch net;
   for (int i = 0; i < 4; ++i)
@@ -114,7 +115,7 @@ ScreenPatch random_patch(std::mt19937& rng) {
       const double jitter_x = 1.5 * sym(rng), jitter_y = 1.5 * sym(rng);
       const double x = x0 + size * (u - fold * u * u + shear * v + twist * u * v) + bulge * u * (1 - u) * 4 + jitter_x;
       const double y = y0 + size * v + bulge * v * (1 - v) * 4 * sym(rng) + jitter_y;
-      const double w = depth * (1 + tilt_u * u + tilt_v * v);
+      const double w = depth * (1 + tilt_u * u + tilt_v * v + tilt_uv * u * v);
       net.p[4 * i + j] = Vec4(x * w, y * w, w, w);
     }
   return net;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "renderer/environment.hpp"
@@ -254,15 +255,15 @@ struct BandPatches::Work {
 };
 
 void BandPatches::record(const ScreenPatchEntry& patch, Work& work) const {
+  const FragmentList::Publisher published(work.fragments);
   subdivide(patch, work.max_visits, work.counts, work.errors, [&work](const Fragment& f) { work.fragments.push_back(f); },
             [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
-  work.fragments.publish();
 }
 
 void BandPatches::record(const SubdivisionPart& part, Work& work) const {
+  const FragmentList::Publisher published(work.fragments);
   subdivide_part(part, window_, clip_, work.max_visits, work.counts,
                  [&work](const Fragment& f) { work.fragments.push_back(f); }, scene_.scene.subdivision);
-  work.fragments.publish();
 }
 
 namespace {
@@ -361,6 +362,7 @@ void BandPatches::forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Wo
     if (x < 0 || x >= width || y < y0_ || y >= y1_) return nullptr;
     return &ahead.forecast[static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(width) + x];
   };
+  if (!work.fragments.published()) throw std::logic_error("BandPatches::forecast: a work's fragments were not published");
   for (const Fragment& f : work.fragments) {
     const DepthWord depth = stores_->store.depth_of(f);
     std::uint16_t* h = held(f.x, f.y);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <new>
 #include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -35,16 +36,29 @@ void write(Fragment* to, const Fragment& f) {
 
 void FragmentList::Free::operator()(Fragment* p) const { ::operator delete(p, kAlignment); }
 
+FragmentList::FragmentList(FragmentList&& other) noexcept
+    : data_(std::move(other.data_)), size_(std::exchange(other.size_, 0)),
+      capacity_(std::exchange(other.capacity_, 0)), published_(std::exchange(other.published_, true)) {}
+
+FragmentList& FragmentList::operator=(FragmentList&& other) noexcept {
+  data_ = std::move(other.data_);
+  size_ = std::exchange(other.size_, 0), capacity_ = std::exchange(other.capacity_, 0);
+  published_ = std::exchange(other.published_, true);
+  return *this;
+}
+
 void FragmentList::push_back(const Fragment& f) {
   if (size_ == capacity_) grow();
   write(data_.get() + size_, f);
   ++size_;
+  published_ = false;
 }
 
-void FragmentList::publish() const {
+void FragmentList::publish() {
 #if defined(__SSE2__)
   _mm_sfence();
 #endif
+  published_ = true;
 }
 
 void FragmentList::grow() {

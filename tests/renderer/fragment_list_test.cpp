@@ -8,7 +8,9 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace fb76 {
@@ -63,8 +65,41 @@ TEST(FragmentList, ClearKeepsTheRoomAndTheNextFragmentsReplaceTheOld) {
   EXPECT_TRUE(holds(list, 5000, 10));
 }
 
+// A list pushed to since it was last published says so, and the forecast refuses it
+// (renderer/band_renderer.cpp); a Publisher publishes it as it goes, also when the writing throws.
+TEST(FragmentList, SaysWhetherItsFragmentsArePublished) {
+  FragmentList list;
+  EXPECT_TRUE(list.published());
+  list.push_back(numbered(1));
+  EXPECT_FALSE(list.published());
+  list.publish();
+  EXPECT_TRUE(list.published());
+  try {
+    const FragmentList::Publisher published(list);
+    list.push_back(numbered(2));
+    throw std::runtime_error("the subdivision failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_TRUE(list.published());
+  EXPECT_TRUE(holds(list, 1, 2));
+}
+
+TEST(FragmentList, AMovedFromListIsEmpty) {
+  FragmentList list;
+  for (int k = 0; k < 300; ++k) list.push_back(numbered(k));
+  FragmentList moved(std::move(list));
+  moved.publish();
+  EXPECT_TRUE(holds(moved, 0, 300));
+  EXPECT_EQ(list.size(), 0u);  // what a move leaves is the point
+  EXPECT_EQ(list.capacity(), 0u);
+  list.push_back(numbered(7));  // and usable again
+  list.publish();
+  EXPECT_TRUE(holds(list, 7, 1));
+}
+
 // As the two-thread path uses it: filled and published on one thread, acquired and read on
-// another, again and again in the same room.
+// another, again and again in the same room. (The fence itself cannot be seen here: the stores
+// reach memory long before the reader looks. What the reader can check is published().)
 TEST(FragmentList, WhatOneThreadPublishesAnotherReads) {
   FragmentList list;
   std::atomic<int> round{0};  // odd: being read
@@ -73,7 +108,7 @@ TEST(FragmentList, WhatOneThreadPublishesAnotherReads) {
   std::thread reader([&] {
     for (int r = 0; r < kRounds; ++r) {
       while (round.load(std::memory_order_acquire) != 2 * r + 1) std::this_thread::yield();
-      seen[static_cast<std::size_t>(r)] = holds(list, r * kEach, kEach) ? 1 : 0;
+      seen[static_cast<std::size_t>(r)] = list.published() && holds(list, r * kEach, kEach) ? 1 : 0;
       round.store(2 * r + 2, std::memory_order_release);
     }
   });

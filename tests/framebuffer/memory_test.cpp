@@ -139,14 +139,17 @@ TEST(Memory, CountsEveryWordCycleIncludingByteCycles) {
 // it sees must be one of `allowed`. Under ThreadSanitizer this also proves the reads race-free.
 template <class Write>
 void each_word_seen_is_one_of(const Memory& m, std::initializer_list<std::uint16_t> allowed, const Write& write) {
-  std::atomic<bool> done{false};
+  std::atomic<bool> reading{false}, done{false};
   std::thread reader([&] {
-    while (!done.load())
+    while (!done.load()) {
+      reading = true;  // before any assertion that could end the thread
       for (WordIndex i = 0; i < 1024; ++i) {
         const std::uint16_t w = m.peek(i);
         ASSERT_NE(std::find(allowed.begin(), allowed.end(), w), allowed.end()) << w;
       }
+    }
   });
+  while (!reading.load()) std::this_thread::yield();  // the writes overlap the reads
   write();
   done = true;
   reader.join();

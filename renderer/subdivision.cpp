@@ -565,13 +565,13 @@ constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
 // rounding, six lines' normals (two differences), the other corners' sides (two differences, a
 // dot product, two compares each); of each edge, the line's offset and each point's (a dot
 // product and a compare), the reach (a difference) and the rounding (two sums, a product). Of a
-// row: the box's two tests and bounds, and for each edge (four on a convex quadrilateral) its
-// bound on x (three sums, two products, a division) and a compare; the conversions to columns.
+// row: the box's two tests and bounds, the conversions to columns, and for each edge (four on a
+// convex quadrilateral) its bound on x (three sums, two products, a division) and a compare.
 constexpr FloatOps kHullOps = ops::compares(64) + FloatOps{.add = 4} +
                               6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2)));
 constexpr FloatOps kHullEdgeOps = 17 * FloatOps{.add = 1, .mul = 2} + ops::compares(16) + FloatOps{.add = 4, .mul = 1};
-constexpr FloatOps kHullRowOps = ops::compares(6) + 4 * (FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2)) +
-                                 ops::compares(3);
+constexpr FloatOps kHullRowOps = ops::compares(6) + ops::compares(3);
+constexpr FloatOps kHullRowEdgeOps = FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2);
 // Of a solved centre's start for the one below it: the sum.
 constexpr FloatOps kPixelDownOps{.add = 2};
 // Of a scanned fragment's corners: the two columns of J, its determinant and four corners.
@@ -1039,7 +1039,7 @@ class Subdivider {
       n = 0;
     };
     // The hull's rows are counted once for all of them.
-    counts_.ops += std::uint64_t(y_last - y_first + 1) * kHullRowOps;
+    counts_.ops += std::uint64_t(y_last - y_first + 1) * (kHullRowOps + std::uint64_t(hull.edges()) * kHullRowEdgeOps);
     for (int y = y_first; y <= y_last; ++y) {
       // Of the other centres no point of the piece comes near.
       const NetHull::Columns near = hull.row(y + Real(0.5), x_first, x_last);

@@ -569,7 +569,7 @@ constexpr FloatOps kAffineStepOps{.add = 6, .mul = 4};
 // convex quadrilateral) its bound on x (three sums, two products, a division) and a compare.
 constexpr FloatOps kHullOps = ops::compares(64) + FloatOps{.add = 4} +
                               6 * (FloatOps{.add = 2} + 2 * (FloatOps{.add = 3, .mul = 2} + ops::compares(2)));
-constexpr FloatOps kHullEdgeOps = 17 * FloatOps{.add = 1, .mul = 2} + ops::compares(16) + FloatOps{.add = 4, .mul = 1};
+constexpr FloatOps kHullEdgeOps = 17 * FloatOps{.add = 1, .mul = 2} + ops::compares(16) + FloatOps{.add = 3, .mul = 1};
 constexpr FloatOps kHullRowOps = ops::compares(6) + ops::compares(3);
 constexpr FloatOps kHullRowEdgeOps = FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2);
 // Of a solved centre's start for the one below it: the sum.
@@ -862,8 +862,9 @@ class Subdivider {
   // screen box) whose image is near the bilinear map of its corners (kScanFlat, or
   // kScanFlatPerExtent of the extent) and cannot fold has each centre's preimage found by Newton
   // on its own net, started near where that map puts the centre, instead of being split down to
-  // leaves under a pixel. Newton converges to the same point of the same surface (to kConverged), and the pieces
-  // still tile the parameter square, so the coverage is that of the leaves.
+  // leaves under a pixel. Newton converges to the same point of the same surface (to
+  // kConverged), and the pieces still tile the parameter square, so the coverage is that of the
+  // leaves.
   bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real extent) const {
     if (clip_.perspective) {
       Real lo = net.p[0].w, hi = lo;

@@ -237,10 +237,11 @@ struct BandPatches::Work {
   std::uint64_t max_visits = 0;
   SubdivisionCounts counts;
   Fp11Errors errors;
-  FragmentList fragments;  // written past the cache, published when made
+  FragmentList fragments;  // written past the cache, published when made; its blocks the pool's
   std::vector<Leaf> leaves;
 
-  // Ready to be made again (renderer/ordered_work.hpp), keeping the lists' room.
+  // Ready to be made again (renderer/ordered_work.hpp): the fragments' blocks go back to their
+  // pool, the leaves' room is kept.
   void reset() {
     max_visits = 0, counts = {}, errors = {};
     fragments.clear(), leaves.clear();
@@ -483,8 +484,8 @@ struct BandStream {
         for (std::size_t k = 0; k < works; ++k) items.push_back({drawn_list.size(), k, k + 1 == works});
         drawn_list.push_back(std::move(d));
       }
-    // The works and lists keep their room on the rendering thread from band to band and picture
-    // to picture.
+    // The works keep their room on the rendering thread from band to band and picture to picture
+    // (the fragments' blocks in their pool, renderer/fragment_list.hpp).
     thread_local std::vector<std::unique_ptr<Work>> spare;
     thread_local Ahead ahead;
     const std::uint64_t pool_used = stats.visit_pool_used;
@@ -551,7 +552,10 @@ struct BandStream {
   // With no works, nothing to share.
   struct NoCrew {
     std::vector<std::unique_ptr<Work>>& spare;
-    void operator()(std::unique_ptr<Work> work) const { spare.push_back(std::move(work)); }
+    void operator()(std::unique_ptr<Work> work) const {
+      work->reset();
+      spare.push_back(std::move(work));
+    }
     template <class Job>
     void for_each(std::size_t n, const Job& job) const {
       for (std::size_t k = 0; k < n; ++k) job(k);

@@ -1,7 +1,7 @@
 #include "renderer/fragment_list.hpp"
 
-#include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <type_traits>
 #include <utility>
@@ -13,10 +13,9 @@
 namespace fb76 {
 namespace {
 
-// The lists start on a cache line, so a fragment (a whole number of 16-byte vectors) starts on
+// The blocks start on a cache line, so a fragment (a whole number of 16-byte vectors) starts on
 // a vector's boundary, as a streaming store needs.
 constexpr std::align_val_t kAlignment{64};
-constexpr std::size_t kFirstRoom = 256;  // fragments
 
 static_assert(std::is_trivially_copyable_v<Fragment> && std::is_trivially_destructible_v<Fragment>,
               "fragments are copied as bytes");
@@ -32,25 +31,79 @@ void write(Fragment* to, const Fragment& f) {
 #endif
 }
 
+// The blocks no list holds, for the next to take (the last given back first), kept for the
+// process's life: a picture on two threads then takes no memory that an earlier one left.
+class BlockPool {
+ public:
+  Fragment* take() {
+    {
+      const std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        Fragment* block = free_.back();
+        free_.pop_back();
+        return block;
+      }
+    }
+    return static_cast<Fragment*>(::operator new(FragmentList::kBlockRoom * sizeof(Fragment), kAlignment));
+  }
+  // Never throws (a list's destructor gives its blocks back): where the pool cannot hold them,
+  // they are freed.
+  void give_back(std::vector<Fragment*>& blocks) noexcept {
+    try {
+      const std::lock_guard lock(mutex_);
+      free_.insert(free_.end(), blocks.rbegin(), blocks.rend());
+    } catch (...) {
+      for (Fragment* block : blocks) ::operator delete(block, kAlignment);
+    }
+    blocks.clear();
+  }
+  ~BlockPool() {
+    for (Fragment* block : free_) ::operator delete(block, kAlignment);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Fragment*> free_;
+};
+
+BlockPool& pool() {
+  static BlockPool blocks;
+  return blocks;
+}
+
 }  // namespace
 
-void FragmentList::Free::operator()(Fragment* p) const { ::operator delete(p, kAlignment); }
-
 FragmentList::FragmentList(FragmentList&& other) noexcept
-    : data_(std::move(other.data_)), size_(std::exchange(other.size_, 0)),
-      capacity_(std::exchange(other.capacity_, 0)), published_(std::exchange(other.published_, true)) {}
+    : blocks_(std::move(other.blocks_)), size_(std::exchange(other.size_, 0)),
+      block_(std::exchange(other.block_, 0)), in_block_(std::exchange(other.in_block_, 0)),
+      published_(std::exchange(other.published_, true)) {
+  other.blocks_.clear();
+}
 
 FragmentList& FragmentList::operator=(FragmentList&& other) noexcept {
-  data_ = std::move(other.data_);
-  size_ = std::exchange(other.size_, 0), capacity_ = std::exchange(other.capacity_, 0);
-  published_ = std::exchange(other.published_, true);
+  if (this == &other) return *this;
+  clear();
+  blocks_ = std::move(other.blocks_);
+  other.blocks_.clear();
+  size_ = std::exchange(other.size_, 0), block_ = std::exchange(other.block_, 0);
+  in_block_ = std::exchange(other.in_block_, 0), published_ = std::exchange(other.published_, true);
   return *this;
 }
 
+void FragmentList::clear() noexcept {
+  if (!blocks_.empty()) pool().give_back(blocks_);
+  size_ = 0, block_ = 0, in_block_ = 0;
+}
+
 void FragmentList::push_back(const Fragment& f) {
-  if (size_ == capacity_) grow();
-  write(data_.get() + size_, f);
-  ++size_;
+  if (blocks_.empty()) {
+    blocks_.push_back(pool().take());
+  } else if (in_block_ == kBlockRoom) {
+    blocks_.push_back(pool().take());
+    ++block_, in_block_ = 0;
+  }
+  write(blocks_[block_] + in_block_, f);
+  ++in_block_, ++size_;
   published_ = false;
 }
 
@@ -59,14 +112,6 @@ void FragmentList::publish() {
   _mm_sfence();
 #endif
   published_ = true;
-}
-
-void FragmentList::grow() {
-  const std::size_t room = std::max(kFirstRoom, 2 * capacity_);
-  std::unique_ptr<Fragment, Free> more(static_cast<Fragment*>(::operator new(room * sizeof(Fragment), kAlignment)));
-  if (size_ > 0) std::memcpy(more.get(), data_.get(), size_ * sizeof(Fragment));
-  data_ = std::move(more);
-  capacity_ = room;
 }
 
 }  // namespace fb76

@@ -1,6 +1,13 @@
 // The fragments of one work of the two-thread path (renderer/band_renderer.cpp): written by the
 // thread that subdivides the patch, then read by the thread that forecasts and stores them.
 //
+// They are held in blocks of kBlockRoom fragments, which never move, taken from one pool of the
+// process's and given back to it when the list is cleared: so the memory the works hold is what
+// is in flight at once, not each work's most. A list that grew by doubling, each keeping its
+// room, copied its fragments at each step, and in a picture of its own (a render on two threads,
+// not a benchmark's loop) held nearly all of the close-up's fragments at the end; the copies and
+// the first touches of that memory took half its time (2026-12-24, docs/benchmarks.md).
+//
 // The lists are used again and again, so the lines a list is written into were last read by the
 // other thread, and each line written the ordinary way is first taken back from that thread's
 // cache. On x86-64 a fragment is written with streaming stores, which go to memory without
@@ -12,7 +19,8 @@
 #pragma once
 
 #include <cstddef>
-#include <memory>
+#include <iterator>
+#include <vector>
 
 #include "renderer/subdivision.hpp"
 
@@ -23,13 +31,19 @@ class FragmentList {
   FragmentList() = default;
   FragmentList(FragmentList&& other) noexcept;
   FragmentList& operator=(FragmentList&& other) noexcept;
+  FragmentList(const FragmentList&) = delete;
+  FragmentList& operator=(const FragmentList&) = delete;
 
   void push_back(const Fragment& f);
   // Every fragment pushed so far is visible to a thread that acquires the list after this.
   void publish();
   // Whether every fragment pushed has been published: a reader checks it.
   bool published() const { return published_; }
-  void clear() { size_ = 0; }  // the room is kept
+  // Gives the blocks back to the pool.
+  void clear() noexcept;
+  ~FragmentList() { clear(); }
+
+  static constexpr std::size_t kBlockRoom = 256;  // fragments (40 KiB)
 
   // Publishes the list when it goes, also when the writing throws.
   class Publisher {
@@ -43,19 +57,44 @@ class FragmentList {
     FragmentList& list_;
   };
 
-  const Fragment* begin() const { return data_.get(); }
-  const Fragment* end() const { return data_.get() + size_; }
+  // The fragments in the order pushed. A fragment stays where it was written until the list is
+  // cleared: the blocks never move.
+  class const_iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = Fragment;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const Fragment*;
+    using reference = const Fragment&;
+    const_iterator() = default;
+    reference operator*() const { return list_->blocks_[block_][at_]; }
+    pointer operator->() const { return &**this; }
+    const_iterator& operator++() {
+      if (++at_ == kBlockRoom && block_ < list_->block_) ++block_, at_ = 0;
+      return *this;
+    }
+    const_iterator operator++(int) {
+      const_iterator was = *this;
+      ++*this;
+      return was;
+    }
+    bool operator==(const const_iterator& o) const { return block_ == o.block_ && at_ == o.at_; }
+
+   private:
+    friend class FragmentList;
+    const_iterator(const FragmentList* list, std::size_t block, std::size_t at) : list_(list), block_(block), at_(at) {}
+    const FragmentList* list_ = nullptr;
+    std::size_t block_ = 0, at_ = 0;
+  };
+  const_iterator begin() const { return {this, 0, 0}; }
+  const_iterator end() const { return {this, block_, in_block_}; }
   std::size_t size() const { return size_; }
-  std::size_t capacity() const { return capacity_; }
+  std::size_t capacity() const { return blocks_.size() * kBlockRoom; }  // in fragments
 
  private:
-  struct Free {
-    void operator()(Fragment* p) const;
-  };
-  void grow();
-
-  std::unique_ptr<Fragment, Free> data_;
-  std::size_t size_ = 0, capacity_ = 0;
+  std::vector<Fragment*> blocks_;  // the pool's
+  std::size_t size_ = 0;
+  std::size_t block_ = 0, in_block_ = 0;  // the block being written (none: 0, 0) and its fragments
   bool published_ = true;
 };
 

@@ -57,7 +57,8 @@ struct Shared {
 
 }  // namespace ordered_work_detail
 
-// What `use` gets besides its work. crew(std::move(work)) hands a work back, for a later make.
+// What `use` gets besides its work. crew(std::move(work)) hands a work back, reset, for a later
+// make.
 // crew.for_each(n, job) runs job(k) for every k in [0, n) on all the threads: on the caller, and
 // on each helper before the next work it makes; it returns when all are done, and then throws
 // the first exception a job threw.
@@ -68,6 +69,7 @@ class OrderedCrew {
       : shared_(shared), spare_(spare) {}
 
   void operator()(std::unique_ptr<Work> work) const {
+    work->reset();  // what it holds goes now, not when it is made again
     const std::lock_guard lock(shared_.mutex);
     spare_.push_back(std::move(work));
   }
@@ -104,10 +106,11 @@ class OrderedCrew {
 // band's stores, which no other thread can do, may then wait for it: the works should be short, and
 // the band renderer shares a large patch out in parts for that.) `use` may keep the work (by moving
 // it out) until it hands it back through the crew; a work it leaves goes back at once. Works handed
-// back go to `spare` (the caller's, kept from call to call) for a later make, which gets them after
-// work.reset(): the works' buffers keep their room, so the bands and pictures of a run do not grow
-// (and copy, and fault in) new ones for every patch. What make throws is thrown by the caller when
-// it reaches that work; what use throws stops the others after the work they are making.
+// back are reset, and go to `spare` (the caller's, kept from call to call) for a later make, which
+// resets them again: what a work keeps through its reset (its buffers' room) then serves the bands
+// and pictures of a run, which do not grow (and copy, and fault in) new ones for every patch. What
+// make throws is thrown by the caller when it reaches that work; what use throws stops the others
+// after the work they are making.
 template <class Work, class Make, class Use>
 void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Make& make, const Use& use,
                                    std::vector<std::unique_ptr<Work>>& spare) {

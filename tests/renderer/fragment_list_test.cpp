@@ -1,6 +1,6 @@
 // A work's fragments (renderer/fragment_list.hpp), written past the cache: each reads back bit for
-// bit and in order, through the list's growth, after a clear that keeps the room, and on another
-// thread than the one that wrote it.
+// bit and in order, through the list's growth, after a clear that gives its blocks back and in
+// the same blocks again, and on another thread than the one that wrote it.
 #include "renderer/fragment_list.hpp"
 
 #include <gtest/gtest.h>
@@ -41,28 +41,47 @@ Fragment numbered(int k) {
 TEST(FragmentList, ReadsBackWhatWasPushedThroughItsGrowth) {
   FragmentList list;
   EXPECT_EQ(list.size(), 0u);
-  EXPECT_EQ(list.begin(), list.end());
-  constexpr int kMany = 3000;  // past the first room (256) several times
-  for (int k = 0; k < kMany; ++k) list.push_back(numbered(k));
+  EXPECT_TRUE(list.begin() == list.end());
+  constexpr int kMany = 20000;  // many blocks
+  std::vector<const Fragment*> where;
+  for (int k = 0; k < kMany; ++k) {
+    list.push_back(numbered(k));
+    if (k % 97 == 0) where.push_back(&*std::next(list.begin(), k));
+  }
   list.publish();
   EXPECT_TRUE(holds(list, 0, kMany));
   EXPECT_GE(list.capacity(), list.size());
-  // A streaming store needs a vector's boundary: the list starts on a cache line.
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(list.begin()) % 64, 0u);
+  EXPECT_LT(list.capacity(), list.size() + FragmentList::kBlockRoom);  // no more room than one block's
+  // A fragment stays where it was written (the forecast keeps pointers to them), and each
+  // starts on a vector's boundary, as a streaming store needs.
+  for (std::size_t w = 0; w < where.size(); ++w) {
+    EXPECT_EQ(where[w], &*std::next(list.begin(), static_cast<std::ptrdiff_t>(97 * w)));
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(where[w]) % 16, 0u);
+  }
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&*list.begin()) % 64, 0u);
 }
 
-TEST(FragmentList, ClearKeepsTheRoomAndTheNextFragmentsReplaceTheOld) {
+// A clear gives the list's blocks back to the pool, and the fragments pushed next are written in
+// the same blocks again, the first first.
+TEST(FragmentList, ClearGivesTheBlocksBackAndTheNextFragmentsTakeThemAgain) {
   FragmentList list;
   for (int k = 0; k < 1000; ++k) list.push_back(numbered(k));
-  const std::size_t room = list.capacity();
-  const Fragment* at = list.begin();
+  list.publish();
+  // The first fragment of each block: 0, 256, 512, 768.
+  std::vector<const Fragment*> blocks;
+  for (std::size_t k = 0; k < 1000; k += FragmentList::kBlockRoom)
+    blocks.push_back(&*std::next(list.begin(), static_cast<std::ptrdiff_t>(k)));
+  ASSERT_EQ(blocks.size(), (1000 + FragmentList::kBlockRoom - 1) / FragmentList::kBlockRoom);
   list.clear();
   EXPECT_EQ(list.size(), 0u);
-  for (int k = 0; k < 10; ++k) list.push_back(numbered(5000 + k));
+  EXPECT_EQ(list.capacity(), 0u);
+  EXPECT_TRUE(list.begin() == list.end());
+  for (int k = 0; k < 900; ++k) list.push_back(numbered(5000 + k));
   list.publish();
-  EXPECT_EQ(list.capacity(), room);
-  EXPECT_EQ(list.begin(), at);
-  EXPECT_TRUE(holds(list, 5000, 10));
+  EXPECT_TRUE(holds(list, 5000, 900));
+  for (std::size_t b = 0; b * FragmentList::kBlockRoom < 900; ++b)
+    EXPECT_EQ(&*std::next(list.begin(), static_cast<std::ptrdiff_t>(b * FragmentList::kBlockRoom)), blocks[b])
+        << "block " << b;
 }
 
 // A list pushed to since it was last published says so, and the forecast refuses it

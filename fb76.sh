@@ -3,7 +3,8 @@
 # configures and builds what is out of date, then does its job:
 #
 #   ./fb76.sh figures [DIR]    render the paper's figures 2-10 and the plain teapot into DIR
-#                              (default: out/figures) and say where they are
+#                              (relative to where it is run; default: out/figures in the
+#                              checkout) and say where they are
 #   ./fb76.sh test [PRESET]    build and run every test; PRESET is release (the default),
 #                              debug, asan (clang's AddressSanitizer + UndefinedBehaviorSanitizer)
 #                              or tsan (clang's ThreadSanitizer: the tests whose code runs on
@@ -17,6 +18,7 @@
 #                              target finds is kept in build/fuzz/findings/TARGET
 #                              (docs/robustness.md)
 set -euo pipefail
+caller=$PWD  # a DIR the user names is theirs: relative to where they ran the script
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 packages=(cmake g++ make pkg-config libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
@@ -50,7 +52,11 @@ build() {
 }
 
 figures() {
-  local out=${1:-out/figures}
+  local out=out/figures
+  if [ $# -gt 0 ]; then
+    out=$1
+    case "$out" in /*) ;; *) out="$caller/$out" ;; esac
+  fi
   build release
   mkdir -p "$out"
   echo "fb76: rendering the paper's figures into $out"
@@ -58,9 +64,19 @@ figures() {
   echo "fb76: the figures are in $(cd "$out" && pwd)"
 }
 
+# Each verb's arguments are checked before anything is installed or built.
+check_preset() {
+  case "$1" in release|debug|asan|tsan) ;; *) echo "fb76: unknown preset '$1': expected release, debug, asan or tsan" >&2; exit 2 ;; esac
+}
+
+check_fuzz_arguments() {
+  case "$1" in ''|*[!0-9]*|0) echo "fb76: fuzz SECONDS: expected a whole number of seconds above 0, not '$1'" >&2; exit 2 ;; esac
+  case "$2" in ''|*[!0-9]*|0) echo "fb76: fuzz JOBS: expected a whole number of targets at a time above 0, not '$2'" >&2; exit 2 ;; esac
+}
+
 run_tests() {
   local preset=${1:-release}
-  case "$preset" in release|debug|asan|tsan) ;; *) echo "fb76: unknown preset '$preset': expected release, debug, asan or tsan" >&2; exit 2 ;; esac
+  check_preset "$preset"
   if [ "$preset" = tsan ]; then
     # A data race can only show where threads run: ThreadSanitizer gets the tests labelled
     # `threads` (the viewer's window tests and the threaded units; tests/CMakeLists.txt).
@@ -85,8 +101,7 @@ fuzz_targets=(scene patches dump render)
 
 fuzz() {
   local seconds=${1:-60} jobs=${2:-1} status=0 target pids=()
-  case "$seconds" in ''|*[!0-9]*|0) echo "fb76: fuzz SECONDS: expected a whole number of seconds above 0, not '$seconds'" >&2; exit 2 ;; esac
-  case "$jobs" in ''|*[!0-9]*|0) echo "fb76: fuzz JOBS: expected a whole number of targets at a time above 0, not '$jobs'" >&2; exit 2 ;; esac
+  check_fuzz_arguments "$seconds" "$jobs"
   build asan "${fuzz_targets[@]/#/fb76_fuzz_}"
   tests/fuzz/make_seeds.sh build/fuzz/seeds
   for target in "${fuzz_targets[@]}"; do
@@ -130,8 +145,9 @@ fuzz_target() {
 
 case "${1:-}" in
   figures) install_missing; shift; figures "$@" ;;
-  test) if [ "${2:-}" = asan ] || [ "${2:-}" = tsan ]; then install_missing "${clang_packages[@]}"; else install_missing; fi
+  test) check_preset "${2:-release}"
+        if [ "${2:-}" = asan ] || [ "${2:-}" = tsan ]; then install_missing "${clang_packages[@]}"; else install_missing; fi
         shift; run_tests "$@" ;;
-  fuzz) install_missing "${clang_packages[@]}"; shift; fuzz "$@" ;;
+  fuzz) check_fuzz_arguments "${2:-60}" "${3:-1}"; install_missing "${clang_packages[@]}"; shift; fuzz "$@" ;;
   *) echo "usage: ./fb76.sh figures [DIR] | ./fb76.sh test [release|debug|asan|tsan] | ./fb76.sh fuzz [SECONDS [JOBS]]" >&2; exit 2 ;;
 esac

@@ -313,7 +313,7 @@ struct BandPatches::Ahead {
   static constexpr std::uint32_t kNotShaded = ~std::uint32_t{0};
   static constexpr std::size_t kChunk = 64;  // fragments a thread shades at a time, counted together
   // Fragments kept before they are shaded and stored: enough to share out, few enough that the
-  // works' buffers are handed back and made again before they grow large.
+  // works and their fragments' blocks are handed back soon (the blocks in flight stay few).
   static constexpr std::size_t kRound = 8192;
 
   // A patch's works: the whole patch, or its parts in order (BandStream), with what the
@@ -484,8 +484,9 @@ struct BandStream {
         for (std::size_t k = 0; k < works; ++k) items.push_back({drawn_list.size(), k, k + 1 == works});
         drawn_list.push_back(std::move(d));
       }
-    // The works keep their room on the rendering thread from band to band and picture to picture
-    // (the fragments' blocks in their pool, renderer/fragment_list.hpp).
+    // The works, and the room of their leaves, are kept on the rendering thread from band to band
+    // and picture to picture; their fragments' blocks go back to the process's pool
+    // (renderer/fragment_list.hpp).
     thread_local std::vector<std::unique_ptr<Work>> spare;
     thread_local Ahead ahead;
     const std::uint64_t pool_used = stats.visit_pool_used;

@@ -32,7 +32,8 @@ void write(Fragment* to, const Fragment& f) {
 }
 
 // The blocks no list holds, for the next to take (the last given back first), kept for the
-// process's life: a picture on two threads then takes no memory that an earlier one left.
+// process's life: a later picture on two threads takes again the blocks the earlier ones left,
+// and new ones only beyond the most that were ever in flight at once.
 class BlockPool {
  public:
   Fragment* take() {
@@ -57,17 +58,15 @@ class BlockPool {
     }
     blocks.clear();
   }
-  ~BlockPool() {
-    for (Fragment* block : free_) ::operator delete(block, kAlignment);
-  }
-
  private:
   std::mutex mutex_;
   std::vector<Fragment*> free_;
 };
 
+// Never destroyed (its blocks are the system's again when the process ends): a list that still
+// holds blocks when the statics go, one of a thread that outlives them, gives them back safely.
 BlockPool& pool() {
-  static BlockPool blocks;
+  static BlockPool& blocks = *new BlockPool;
   return blocks;
 }
 
@@ -96,11 +95,11 @@ void FragmentList::clear() noexcept {
 }
 
 void FragmentList::push_back(const Fragment& f) {
-  if (blocks_.empty()) {
+  if (blocks_.empty() || in_block_ == kBlockRoom) {
+    blocks_.reserve(blocks_.size() + 1);  // so that a block taken is never lost to a throw
+    const bool first = blocks_.empty();
     blocks_.push_back(pool().take());
-  } else if (in_block_ == kBlockRoom) {
-    blocks_.push_back(pool().take());
-    ++block_, in_block_ = 0;
+    if (!first) ++block_, in_block_ = 0;
   }
   write(blocks_[block_] + in_block_, f);
   ++in_block_, ++size_;

@@ -69,7 +69,7 @@ class OrderedCrew {
       : shared_(shared), spare_(spare) {}
 
   void operator()(std::unique_ptr<Work> work) const {
-    work->reset();  // what it holds goes now, not when it is made again
+    work->reset();  // what it holds for others (the fragments' blocks) goes back now
     const std::lock_guard lock(shared_.mutex);
     spare_.push_back(std::move(work));
   }
@@ -107,10 +107,10 @@ class OrderedCrew {
 // the band renderer shares a large patch out in parts for that.) `use` may keep the work (by moving
 // it out) until it hands it back through the crew; a work it leaves goes back at once. Works handed
 // back are reset, and go to `spare` (the caller's, kept from call to call) for a later make, which
-// resets them again: what a work keeps through its reset (its buffers' room) then serves the bands
-// and pictures of a run, which do not grow (and copy, and fault in) new ones for every patch. What
-// make throws is thrown by the caller when it reaches that work; what use throws stops the others
-// after the work they are making.
+// resets them again: what a work keeps through its reset (the room of a buffer of its own) then
+// serves the bands and pictures of a run, which do not grow (and fault in) new ones for every
+// patch. What make throws is thrown by the caller when it reaches that work; what use throws stops
+// the others after the work they are making.
 template <class Work, class Make, class Use>
 void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Make& make, const Use& use,
                                    std::vector<std::unique_ptr<Work>>& spare) {

@@ -84,6 +84,75 @@ TEST(FragmentList, ClearGivesTheBlocksBackAndTheNextFragmentsTakeThemAgain) {
         << "block " << b;
 }
 
+// Lists whose last block is exactly full, or one past it, read back whole, after a clear too.
+TEST(FragmentList, AListEndsWhereItsLastBlockDoes) {
+  constexpr int kRoom = static_cast<int>(FragmentList::kBlockRoom);
+  for (int n : {kRoom - 1, kRoom, kRoom + 1, 2 * kRoom, 2 * kRoom + 1}) {
+    FragmentList list;
+    for (int round = 0; round < 2; ++round) {
+      list.clear();
+      for (int k = 0; k < n; ++k) list.push_back(numbered(1000 * round + k));
+      list.publish();
+      EXPECT_TRUE(holds(list, 1000 * round, n)) << n << " fragments, round " << round;
+      EXPECT_EQ(std::distance(list.begin(), list.end()), n);
+    }
+  }
+}
+
+// A list moved onto gives its own blocks back first; a list gives its blocks back as it goes.
+TEST(FragmentList, AMoveOntoAListAndItsEndGiveItsBlocksBack) {
+  FragmentList a, b;
+  for (int k = 0; k < 10; ++k) a.push_back(numbered(k));
+  for (int k = 0; k < 10; ++k) b.push_back(numbered(100 + k));
+  a.publish(), b.publish();
+  const Fragment* b_block = &*b.begin();
+  b = std::move(a);  // b's block goes back to the pool, the next taken
+  EXPECT_TRUE(holds(b, 0, 10));
+  FragmentList c;
+  c.push_back(numbered(7));
+  c.publish();
+  EXPECT_EQ(&*c.begin(), b_block);
+  FragmentList& same = b;
+  b = std::move(same);  // onto itself: nothing changes
+  EXPECT_TRUE(holds(b, 0, 10));
+  const Fragment* c_block = &*c.begin();
+  {
+    FragmentList gone(std::move(c));
+  }
+  FragmentList d;
+  d.push_back(numbered(8));
+  EXPECT_EQ(&*d.begin(), c_block);
+}
+
+// As the two-thread path uses the pool: lists filled on helper threads while the caller reads
+// and clears others, so blocks go back on one thread and are taken on another (for the
+// ThreadSanitizer leg, which sees whether the pool orders them).
+TEST(FragmentList, BlocksGoBackOnOneThreadAndAreTakenOnAnother) {
+  constexpr int kLists = 64, kEach = 600;
+  std::vector<FragmentList> lists(kLists);
+  std::atomic<int> filled{0};
+  std::vector<std::atomic<bool>> ready(kLists);
+  std::vector<std::thread> writers;
+  for (int w = 0; w < 2; ++w)
+    writers.emplace_back([&, w] {
+      for (int l = w; l < kLists; l += 2) {
+        for (int k = 0; k < kEach; ++k) lists[static_cast<std::size_t>(l)].push_back(numbered(l * kEach + k));
+        lists[static_cast<std::size_t>(l)].publish();
+        ready[static_cast<std::size_t>(l)].store(true, std::memory_order_release);
+        ++filled;
+      }
+    });
+  int read = 0;
+  for (int l = 0; l < kLists; ++l) {
+    while (!ready[static_cast<std::size_t>(l)].load(std::memory_order_acquire)) std::this_thread::yield();
+    read += holds(lists[static_cast<std::size_t>(l)], l * kEach, kEach) ? 1 : 0;
+    lists[static_cast<std::size_t>(l)].clear();  // its blocks back, while the writers take others
+  }
+  for (std::thread& t : writers) t.join();
+  EXPECT_EQ(read, kLists);
+  EXPECT_EQ(filled.load(), kLists);
+}
+
 // A list pushed to since it was last published says so, and the forecast refuses it
 // (renderer/band_renderer.cpp); a Publisher publishes it as it goes, also when the writing throws.
 TEST(FragmentList, SaysWhetherItsFragmentsArePublished) {

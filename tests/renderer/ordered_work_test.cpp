@@ -131,5 +131,23 @@ TEST(OrderedWork, AJobSharedOutRunsEachItemOnceOnSeveralThreads) {
   }
 }
 
+// A work handed back is reset at once (what it holds for others goes back then), and made
+// again later from the spare ones. (On one thread, so that no helper takes it up meanwhile.)
+TEST(OrderedWork, AWorkHandedBackIsResetThen) {
+  std::vector<std::unique_ptr<Square>> spare;
+  std::size_t checked = 0;
+  make_in_parallel_use_in_order<Square>(
+      5, 1, [](std::size_t i, Square& w) { w.of = i + 1, w.value = 1; },
+      [&](std::size_t, std::unique_ptr<Square>& w, const auto& crew) {
+        Square* handed = w.get();
+        crew(std::move(w));
+        EXPECT_EQ(handed->of, 0u);
+        EXPECT_EQ(handed->value, 0u);
+        ++checked;
+      },
+      spare);
+  EXPECT_EQ(checked, 5u);
+}
+
 }  // namespace
 }  // namespace fb76

@@ -58,6 +58,7 @@ class BlockPool {
     }
     blocks.clear();
   }
+
  private:
   std::mutex mutex_;
   std::vector<Fragment*> free_;

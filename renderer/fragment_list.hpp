@@ -3,10 +3,11 @@
 //
 // They are held in blocks of kBlockRoom fragments, which never move, taken from one pool of the
 // process's and given back to it when the list is cleared: so the memory of the works' fragments
-// is the most ever in flight at once, not the sum of each work's most. A list that grew by doubling, each keeping its
-// room, copied its fragments at each step, and in a picture of its own (a render on two threads,
-// not a benchmark's loop) held nearly all of the close-up's fragments at the end; the copies and
-// the first touches of that memory took half its time (2026-12-24, docs/benchmarks.md).
+// is the most ever in flight at once, not the sum of each work's most. A list that grew by
+// doubling, each keeping its room, copied its fragments at each step, and in a picture of its own
+// (a render on two threads, not a benchmark's loop) held nearly all of the close-up's fragments
+// at the end; the copies and the first touches of that memory took half its time (2026-12-24,
+// docs/benchmarks.md).
 //
 // The lists are used again and again, so the lines a list is written into were last read by the
 // other thread, and each line written the ordinary way is first taken back from that thread's

@@ -75,8 +75,7 @@ check_fuzz_arguments() {
 }
 
 run_tests() {
-  local preset=${1:-release}
-  check_preset "$preset"
+  local preset=${1:-release}  # checked before anything was installed (below)
   if [ "$preset" = tsan ]; then
     # A data race can only show where threads run: ThreadSanitizer gets the tests labelled
     # `threads` (the viewer's window tests and the threaded units; tests/CMakeLists.txt).
@@ -100,8 +99,7 @@ run_tests() {
 fuzz_targets=(scene patches dump render)
 
 fuzz() {
-  local seconds=${1:-60} jobs=${2:-1} status=0 target pids=()
-  check_fuzz_arguments "$seconds" "$jobs"
+  local seconds=${1:-60} jobs=${2:-1} status=0 target pids=()  # checked before installing (below)
   build asan "${fuzz_targets[@]/#/fb76_fuzz_}"
   tests/fuzz/make_seeds.sh build/fuzz/seeds
   for target in "${fuzz_targets[@]}"; do

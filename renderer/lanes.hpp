@@ -1,10 +1,11 @@
 // FB76_LANE_WIDTH doubles worked on as one (2 unless the file's build says otherwise): GCC's and
-// Clang's vector extension, which becomes SSE2 operations on the baseline x86-64 and AVX2 ones
-// where the build enables it. Each lane is computed exactly as a double alone would be (the same
-// IEEE operations, one by one). Used by renderer/net_projection.cpp, renderer/newton_lanes.cpp,
-// renderer/texture_rows.cpp, renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp
-// and renderer/patch_frames.cpp, whose two builds include it at two widths, and at the
-// baseline's width by renderer/texture_filter.cpp.
+// Clang's vector extension, which becomes SSE2 operations on the baseline x86-64, AVX2 ones at
+// four lanes and AVX-512 ones at eight where the build enables them. Each lane is computed
+// exactly as a double alone would be (the same IEEE operations, one by one). Used by
+// renderer/net_projection.cpp, renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
+// renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and
+// renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp
+// at three), and at the baseline's width by renderer/texture_filter.cpp.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,11 @@
 #define FB76_LANE_WIDTH 2
 #endif
 
-// A namespace of each width, so that the two builds' functions are never taken for one another.
+#if FB76_LANE_WIDTH == 8
+#include <immintrin.h>
+#endif
+
+// A namespace of each width, so that the builds' functions are never taken for one another.
 #define FB76_LANES_NAME_(width) lanes_##width
 #define FB76_LANES_NAME(width) FB76_LANES_NAME_(width)
 namespace fb76::FB76_LANES_NAME(FB76_LANE_WIDTH) {
@@ -34,10 +39,14 @@ inline Lanes abs(Lanes x) {
 }
 
 // Where m holds, a; elsewhere b. m must be a comparison's answer (or those combined by & | ~),
-// each lane all ones or none, so AVX's blend, which looks at its sign bit, makes the same choice
-// in one operation. Not a tally of count(), whose lanes are counts.
+// each lane all ones or none, so that AVX's blend, which looks at its sign bit, and AVX-512's,
+// which looks at the mask its sign bits make, choose the same in one or two operations. Not a
+// tally of count(), whose lanes are counts.
 inline Lanes select(Mask m, Lanes a, Lanes b) {
-#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+#if defined(__AVX512DQ__) && FB76_LANE_WIDTH == 8
+  return reinterpret_cast<Lanes>(_mm512_mask_blend_pd(_mm512_movepi64_mask(reinterpret_cast<__m512i>(m)),
+                                                      reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(a)));
+#elif defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_blendvpd256(b, a, reinterpret_cast<Lanes>(m));
 #else
   return reinterpret_cast<Lanes>((reinterpret_cast<Mask>(a) & m) | (reinterpret_cast<Mask>(b) & ~m));
@@ -46,7 +55,9 @@ inline Lanes select(Mask m, Lanes a, Lanes b) {
 
 // The square root lane by lane, correctly rounded, as std::sqrt's.
 inline Lanes sqrt(Lanes x) {
-#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+#if defined(__AVX512F__) && FB76_LANE_WIDTH == 8
+  return reinterpret_cast<Lanes>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(x)));
+#elif defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_sqrtpd256(x);
 #elif defined(__SSE2__) && FB76_LANE_WIDTH == 2
   return __builtin_ia32_sqrtpd(x);
@@ -62,10 +73,12 @@ inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
 // std::min(a, b) the same way: b only if b < a (one minpd).
 inline Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }
 
-// Whether m holds in any lane: the lanes' sign bits at once (movmskpd), where the target has it.
-// As for select(), m must be a comparison's answer, not a tally.
+// Whether m holds in any lane: the lanes' sign bits at once (movmskpd; vpmovq2m at eight lanes),
+// where the target has it. As for select(), m must be a comparison's answer, not a tally.
 inline bool any(Mask m) {
-#if defined(__AVX__) && FB76_LANE_WIDTH == 4
+#if defined(__AVX512DQ__) && FB76_LANE_WIDTH == 8
+  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m)) != 0;
+#elif defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_movmskpd256(reinterpret_cast<Lanes>(m)) != 0;
 #elif defined(__SSE2__) && FB76_LANE_WIDTH == 2
   return __builtin_ia32_movmskpd(reinterpret_cast<Lanes>(m)) != 0;

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {

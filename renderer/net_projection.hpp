@@ -22,7 +22,7 @@ struct NetBox {
 NetBox project_net(const double* net, double* screen);
 
 // Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/avx2_lanes.hpp).
+// renderer/lane_builds.hpp).
 NetBox project_net_2(const double* net, double* screen);
 NetBox project_net_4(const double* net, double* screen);
 

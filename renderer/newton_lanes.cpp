@@ -1,5 +1,5 @@
-// The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4 with
-// AVX2; renderer/CMakeLists.txt). Each lane repeats solve_centre (renderer/subdivision.cpp) on
+// The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, 4 with AVX2,
+// or 8 with AVX-512; renderer/CMakeLists.txt). Each lane repeats solve_centre (renderer/subdivision.cpp) on
 // PowerNet's or BernsteinNet's sums, operation for operation:
 // tests/renderer/newton_lanes_test.cpp compares each lane with its centre alone and the widths
 // with each other.
@@ -7,7 +7,7 @@
 
 #include <type_traits>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {
@@ -229,7 +229,7 @@ void solve_groups(const In& in, NewtonLanesOut& out) {
   static_assert(kGroups * kLanes == kNewtonBatch);
   const int groups = (in.n + kLanes - 1) / kLanes;
   LaneGroup<Net, In> g[kGroups];
-  bool going[kGroups];
+  bool going[kGroups] = {};
   for (int v = 0; v < groups; ++v) {
     const int left = in.n - v * kLanes;
     g[v].start(in, v * kLanes, left < kLanes ? left : kLanes);
@@ -247,7 +247,7 @@ void solve_groups(const In& in, NewtonLanesOut& out) {
 }  // namespace
 }  // namespace FB76_LANES_NAME(FB76_LANE_WIDTH)
 
-// Each entry's name carries its width: newton_in_lanes_2, newton_in_lanes_4.
+// Each entry's name carries its width: newton_in_lanes_2, newton_in_lanes_4, newton_in_lanes_8.
 #define FB76_AT_WIDTH_(name, width) name##_##width
 #define FB76_AT_WIDTH_OF(name, width) FB76_AT_WIDTH_(name, width)
 #define FB76_AT_WIDTH(name) FB76_AT_WIDTH_OF(name, FB76_LANE_WIDTH)
@@ -263,19 +263,32 @@ void FB76_AT_WIDTH(newton_in_lanes)(const NewtonLeavesIn& in, NewtonLanesOut& ou
 }
 
 #if FB76_LANE_WIDTH == 2
-// The baseline build also chooses between the two.
+// The baseline build also chooses among them: the widest the processor runs. Where a build was
+// not made, its name stands for the next narrower one.
 #ifndef FB76_HAVE_AVX2_LANES
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_in_lanes_2(in, out); }
 #endif
+#ifndef FB76_HAVE_AVX512_LANES
+void newton_in_lanes_8(const NewtonLanesIn& in, NewtonLanesOut& out) { newton_in_lanes_4(in, out); }
+void newton_in_lanes_8(const NewtonLeavesIn& in, NewtonLanesOut& out) { newton_in_lanes_4(in, out); }
+#endif
 
-void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) {
-  avx2_lanes_available() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
+namespace {
+template <class In>
+void widest(const In& in, NewtonLanesOut& out) {
+  if (avx512_lanes_available()) {
+    newton_in_lanes_8(in, out);
+  } else if (avx2_lanes_available()) {
+    newton_in_lanes_4(in, out);
+  } else {
+    newton_in_lanes_2(in, out);
+  }
 }
+}  // namespace
 
-void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out) {
-  avx2_lanes_available() ? newton_in_lanes_4(in, out) : newton_in_lanes_2(in, out);
-}
+void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out) { widest(in, out); }
+void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out) { widest(in, out); }
 #endif
 
 }  // namespace fb76

@@ -5,12 +5,13 @@
 // so every answer and every count is the same; only the chains of dependent operations of
 // several centres overlap instead of running one after the other.
 //
-// The lanes are compiled twice from renderer/newton_lanes.cpp: two to a vector for any x86-64
-// (SSE2), and on x86-64 four to a vector with AVX2, chosen when first used if the processor has
-// it. Neither build enables fused multiply-adds, which would round differently. What crosses this
-// interface is plain data (C arrays, no library types), and the kernel calls no function of a
-// header but its own lanes', which live in a namespace of each width: nothing compiled for AVX2
-// can be picked by the linker for the baseline code.
+// The lanes are compiled three times from renderer/newton_lanes.cpp: two to a vector for any
+// x86-64 (SSE2), and on x86-64 four to a vector with AVX2 and eight with AVX-512, the widest the
+// processor has chosen when first used. A batch's eight centres are then one vector, not two
+// groups of four. No build enables fused multiply-adds, which would round differently. What
+// crosses this interface is plain data (C arrays, no library types), and the kernel calls no
+// function of a header but its own lanes', which live in a namespace of each width: nothing
+// compiled for AVX2 or AVX-512 can be picked by the linker for the baseline code.
 #pragma once
 
 #include <cstdint>
@@ -69,10 +70,13 @@ void newton_in_lanes(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes(const NewtonLeavesIn& in, NewtonLanesOut& out);
 
 // Each build by itself, for the tests: two lanes (any x86-64), four (AVX2; only where
-// avx2_lanes_available(), renderer/avx2_lanes.hpp).
+// avx2_lanes_available(), renderer/lane_builds.hpp), eight (AVX-512; only where
+// avx512_lanes_available()).
 void newton_in_lanes_2(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_2(const NewtonLeavesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_4(const NewtonLanesIn& in, NewtonLanesOut& out);
 void newton_in_lanes_4(const NewtonLeavesIn& in, NewtonLanesOut& out);
+void newton_in_lanes_8(const NewtonLanesIn& in, NewtonLanesOut& out);
+void newton_in_lanes_8(const NewtonLeavesIn& in, NewtonLanesOut& out);
 
 }  // namespace fb76

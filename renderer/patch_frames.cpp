@@ -3,7 +3,7 @@
 // BezierPatch::frame.
 #include "renderer/patch_frames.hpp"
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {

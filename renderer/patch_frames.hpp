@@ -24,7 +24,7 @@ struct PatchFramesOut {
 void patch_frames(const PatchFramesIn& in, PatchFramesOut& out);
 
 // Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/avx2_lanes.hpp).
+// renderer/lane_builds.hpp).
 void patch_frames_2(const PatchFramesIn& in, PatchFramesOut& out);
 void patch_frames_4(const PatchFramesIn& in, PatchFramesOut& out);
 

@@ -3,7 +3,7 @@
 // with each other and with the rows one at a time.
 #include "renderer/texture_columns.hpp"
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {

@@ -51,7 +51,7 @@ inline constexpr int kColumnsGroup = 4;
 void columns_under_kernel(const RowColumnsIn& in, int* first, int* last);
 
 // Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/avx2_lanes.hpp).
+// renderer/lane_builds.hpp).
 void columns_under_kernel_2(const RowColumnsIn& in, int* first, int* last);
 void columns_under_kernel_4(const RowColumnsIn& in, int* first, int* last);
 

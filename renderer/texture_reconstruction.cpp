@@ -10,7 +10,7 @@
 #include <immintrin.h>
 #endif
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {

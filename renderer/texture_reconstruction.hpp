@@ -44,7 +44,7 @@ inline double reconstruction_offset(double radius, int a) {
 void integrate_reconstruction(const ReconstructionIn& in, ReconstructionSums& sums);
 
 // Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/avx2_lanes.hpp).
+// renderer/lane_builds.hpp).
 void integrate_reconstruction_2(const ReconstructionIn& in, ReconstructionSums& sums);
 void integrate_reconstruction_4(const ReconstructionIn& in, ReconstructionSums& sums);
 

@@ -2,7 +2,7 @@
 // AVX2; renderer/CMakeLists.txt). tests/renderer/texture_rows_test.cpp compares the widths.
 #include "renderer/texture_rows.hpp"
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
 
 namespace fb76 {

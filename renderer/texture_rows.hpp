@@ -53,7 +53,7 @@ struct TextureSums {
 void add_texture_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
 
 // Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/avx2_lanes.hpp).
+// renderer/lane_builds.hpp).
 void add_texture_rows_2(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
 void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
 

@@ -13,7 +13,7 @@
 #include <limits>
 #include <random>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 
 namespace fb76 {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <random>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/newton_lanes.hpp"
 
 namespace fb76 {
@@ -185,21 +185,21 @@ void check_width(void (*solve)(const In&, NewtonLanesOut&), In (*make)(std::mt19
   EXPECT_GT(ends[static_cast<int>(LaneEnd::outside)], 100);
 }
 
+using PieceSolve = void (*)(const NewtonLanesIn&, NewtonLanesOut&);
+using LeafSolve = void (*)(const NewtonLeavesIn&, NewtonLanesOut&);
+
 template <class In>
-void check_widths_agree(In (*make)(std::mt19937&, int)) {
+void check_widths_agree(In (*make)(std::mt19937&, int), void (*wide)(const In&, NewtonLanesOut&)) {
   std::mt19937 rng(2026);
   for (int trial = 0; trial < 2000; ++trial) {
     const In in = make(rng, 1 + trial % kNewtonBatch);
-    NewtonLanesOut two{}, four{};
+    NewtonLanesOut two{}, other{};
     newton_in_lanes_2(in, two);
-    newton_in_lanes_4(in, four);
-    for (int k = 0; k < in.n; ++k) expect_same_lane(two, k, four, k);
-    EXPECT_EQ(tally(two), tally(four));
+    wide(in, other);
+    for (int k = 0; k < in.n; ++k) expect_same_lane(two, k, other, k);
+    EXPECT_EQ(tally(two), tally(other));
   }
 }
-
-using PieceSolve = void (*)(const NewtonLanesIn&, NewtonLanesOut&);
-using LeafSolve = void (*)(const NewtonLeavesIn&, NewtonLanesOut&);
 
 TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnTwoLanes) {
   check_width(static_cast<PieceSolve>(newton_in_lanes_2), pieces);
@@ -212,10 +212,22 @@ TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnFourLanes) {
   check_width(static_cast<LeafSolve>(newton_in_lanes_4), leaves);
 }
 
+TEST(NewtonLanes, EachLaneEndsAsItsCentreAloneOnEightLanes) {
+  if (!avx512_lanes_available()) GTEST_SKIP() << "no AVX-512 here";
+  check_width(static_cast<PieceSolve>(newton_in_lanes_8), pieces);
+  check_width(static_cast<LeafSolve>(newton_in_lanes_8), leaves);
+}
+
 TEST(NewtonLanes, TheWidthsGiveTheSameNumbers) {
   if (!avx2_lanes_available()) GTEST_SKIP() << "no AVX2 here";
-  check_widths_agree(pieces);
-  check_widths_agree(leaves);
+  check_widths_agree(pieces, static_cast<PieceSolve>(newton_in_lanes_4));
+  check_widths_agree(leaves, static_cast<LeafSolve>(newton_in_lanes_4));
+}
+
+TEST(NewtonLanes, EightLanesGiveTheNumbersOfTwo) {
+  if (!avx512_lanes_available()) GTEST_SKIP() << "no AVX-512 here";
+  check_widths_agree(pieces, static_cast<PieceSolve>(newton_in_lanes_8));
+  check_widths_agree(leaves, static_cast<LeafSolve>(newton_in_lanes_8));
 }
 
 // A leaf that may fold takes no second square test: a step landing between half a square and

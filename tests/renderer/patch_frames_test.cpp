@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/bezier_patch.hpp"
 #include "renderer/newell_format.hpp"
 #include "support/scenes.hpp"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 #include "renderer/texture.hpp"
 
 namespace fb76 {

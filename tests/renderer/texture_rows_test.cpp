@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "renderer/avx2_lanes.hpp"
+#include "renderer/lane_builds.hpp"
 
 namespace fb76 {
 namespace {

@@ -1,0 +1,14 @@
+// Which of the wider builds of the SIMD kernels can run here: they were built (x86-64) and the
+// processor has what they need. Four lanes with AVX2 (renderer/newton_lanes.hpp,
+// renderer/texture_rows.hpp, renderer/texture_columns.hpp, renderer/texture_reconstruction.hpp,
+// renderer/patch_frames.hpp, renderer/net_projection.hpp); eight with AVX-512 (F and DQ) for
+// Newton's lanes alone, the one kernel that gains from them (docs/benchmarks.md). Each is asked
+// of the processor once.
+#pragma once
+
+namespace fb76 {
+
+bool avx2_lanes_available();
+bool avx512_lanes_available();
+
+}  // namespace fb76

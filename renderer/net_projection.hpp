@@ -7,8 +7,9 @@
 // points in turn, a zero bound taken as +0: which zero they keep depends on the order, and no
 // comparison tells them apart, so both widths give the box bit for bit.
 //
-// Compiled twice from renderer/net_projection.cpp, as renderer/newton_lanes.cpp is (see there):
-// two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data crosses this interface.
+// Compiled twice from renderer/net_projection.cpp, as renderer/newton_lanes.cpp is at its first two
+// widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data
+// crosses this interface.
 #pragma once
 
 namespace fb76 {

@@ -6,19 +6,23 @@
 // several centres overlap instead of running one after the other.
 //
 // The lanes are compiled three times from renderer/newton_lanes.cpp: two to a vector for any
-// x86-64 (SSE2), and on x86-64 four to a vector with AVX2 and eight with AVX-512, the widest the
-// processor has chosen when first used. A batch's eight centres are then one vector, not two
-// groups of four. No build enables fused multiply-adds, which would round differently. What
-// crosses this interface is plain data (C arrays, no library types), and the kernel calls no
-// function of a header but its own lanes', which live in a namespace of each width: nothing
-// compiled for AVX2 or AVX-512 can be picked by the linker for the baseline code.
+// x86-64 (SSE2), and on x86-64 four to a vector with AVX2 and eight with AVX-512; the widest the
+// processor has is chosen when first used. No build enables fused multiply-adds, which would
+// round differently. What crosses this interface is plain data (C arrays, no library types), and
+// the kernel calls no function of a header but its own lanes' and <immintrin.h>'s intrinsics
+// (always inlined, never emitted as functions); the lanes live in a namespace of each width:
+// nothing compiled for AVX2 or AVX-512 can be picked by the linker for the baseline code.
 #pragma once
 
 #include <cstdint>
 
 namespace fb76 {
 
-inline constexpr int kNewtonBatch = 8;  // centres (starts) handed over at once
+// Centres (starts) handed over at once, solved as groups of a vector each whose chains of
+// dependent operations overlap: four groups at eight lanes. 8 until 2026-12-24, when the eight
+// lanes made a batch one group: 32 was 0.96 to 0.98 of that time on one thread, though a scanned
+// centre whose neighbour above is in its own batch starts cold (docs/benchmarks.md).
+inline constexpr int kNewtonBatch = 32;
 // Where a Newton step may land and go on: within kStepNearPiece of the piece's parameter square
 // (beyond it the centre is another piece's), and, where the piece cannot fold, within kStepInPiece.
 inline constexpr double kStepNearPiece = 3;

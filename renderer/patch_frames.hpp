@@ -4,8 +4,9 @@
 // theirs bit for bit; a lane whose normal is too short to divide by (a degenerate point, where
 // frame() steps towards the patch's centre) is marked, and the caller takes frame() there.
 //
-// Compiled twice from renderer/patch_frames.cpp, as renderer/newton_lanes.cpp is (see there):
-// two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data crosses this interface.
+// Compiled twice from renderer/patch_frames.cpp, as renderer/newton_lanes.cpp is at its first two
+// widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data
+// crosses this interface.
 #pragma once
 
 namespace fb76 {

@@ -8,10 +8,10 @@
 // rounding, so every column left out weighs nothing. A band whose slope in ds is under 1e-9 a
 // column does not narrow the range at all.
 //
-// Compiled twice from renderer/texture_columns.cpp, as renderer/newton_lanes.cpp is (see
-// there): two lanes for any x86-64, four with AVX2 (and no FMA). Each lane computes exactly what
-// the row alone would (the same IEEE operations; floors and ceilings exact), so the columns are
-// the same at either width. Only plain data crosses this interface.
+// Compiled twice from renderer/texture_columns.cpp, as renderer/newton_lanes.cpp is at its first
+// two widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Each lane computes
+// exactly what the row alone would (the same IEEE operations; floors and ceilings exact), so the
+// columns are the same at either width. Only plain data crosses this interface.
 #pragma once
 
 namespace fb76 {

@@ -6,9 +6,9 @@
 // points in the same order at either width, so the sums are bit for bit the same on every
 // machine, and those of the texture filter's own reconstruction at the texture's edges.
 //
-// Compiled twice from renderer/texture_reconstruction.cpp, as renderer/newton_lanes.cpp is (see
-// there): two lanes for any x86-64, four with AVX2 (and no FMA). Only plain data crosses this
-// interface.
+// Compiled twice from renderer/texture_reconstruction.cpp, as renderer/newton_lanes.cpp is at its
+// first two widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Only plain
+// data crosses this interface.
 #pragma once
 
 #include <cstdint>

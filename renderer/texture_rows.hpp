@@ -5,9 +5,9 @@
 // lane takes the same IEEE operations whatever the width, and the accumulators are the same
 // four, so the sums are bit for bit the same on every machine.
 //
-// Compiled twice from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is (see there):
-// two lanes for any x86-64, four with AVX2 (and no FMA) where the processor has it. Only plain
-// data crosses this interface.
+// Compiled twice from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is at its first two
+// widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA) where the processor has
+// it. Only plain data crosses this interface.
 #pragma once
 
 #include <cstdint>

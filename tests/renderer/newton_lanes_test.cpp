@@ -1,6 +1,6 @@
 // Newton's lanes (renderer/newton_lanes.hpp), on a scanned piece's power-basis net and on
 // leaves' Bernstein nets: every lane ends where its centre alone ends, with the same counts, at
-// either width; and where a lane says it stopped, the net's point there is the centre to Newton's
+// every width; and where a lane says it stopped, the net's point there is the centre to Newton's
 // goal (evaluated here apart, in plain double).
 #include <gtest/gtest.h>
 

@@ -7,6 +7,7 @@ add_library(fb76_renderer
   lane_builds.cpp
   band_renderer.cpp
   fragment_list.cpp
+  huge_pages.cpp
   fragment_shader.cpp
   bezier_patch.cpp
   camera.cpp

@@ -6,6 +6,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "renderer/huge_pages.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -31,37 +33,55 @@ void write(Fragment* to, const Fragment& f) {
 #endif
 }
 
+// Under AddressSanitizer each block is an allocation of its own, with the sanitizer's guards
+// about it; elsewhere the blocks are carved from huge pages (renderer/huge_pages.hpp).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kBlocksApart = true;
+#elif defined(__has_feature)
+constexpr bool kBlocksApart = __has_feature(address_sanitizer);
+#else
+constexpr bool kBlocksApart = false;
+#endif
+
 // The blocks no list holds, for the next to take (the last given back first), kept for the
 // process's life: a later picture on two threads takes again the blocks the earlier ones left,
-// and new ones only beyond the most that were ever in flight at once.
+// and new ones only beyond the most that were ever in flight at once. New blocks come a huge
+// page's worth at a time: their first touches fault in 2 MiB at once.
 class BlockPool {
  public:
   Fragment* take() {
-    {
-      const std::lock_guard lock(mutex_);
-      if (!free_.empty()) {
-        Fragment* block = free_.back();
-        free_.pop_back();
-        return block;
-      }
-    }
-    return static_cast<Fragment*>(::operator new(FragmentList::kBlockRoom * sizeof(Fragment), kAlignment));
+    const std::lock_guard lock(mutex_);
+    if (free_.empty()) add_blocks();
+    Fragment* block = free_.back();
+    free_.pop_back();
+    return block;
   }
-  // Never throws (a list's destructor gives its blocks back): where the pool cannot hold them,
-  // they are freed.
+  // Never throws (a list's destructor gives its blocks back): the pool has room for every block
+  // it ever made (add_blocks), so taking them back allocates nothing.
   void give_back(std::vector<Fragment*>& blocks) noexcept {
-    try {
-      const std::lock_guard lock(mutex_);
-      free_.insert(free_.end(), blocks.rbegin(), blocks.rend());
-    } catch (...) {
-      for (Fragment* block : blocks) ::operator delete(block, kAlignment);
-    }
+    const std::lock_guard lock(mutex_);
+    free_.insert(free_.end(), blocks.rbegin(), blocks.rend());
     blocks.clear();
   }
 
  private:
+  static constexpr std::size_t kBlockBytes = FragmentList::kBlockRoom * sizeof(Fragment);
+  static constexpr std::size_t kPageBlocks = kHugePageBytes / kBlockBytes;
+  static_assert(kPageBlocks >= 1 && kBlockBytes % static_cast<std::size_t>(kAlignment) == 0);
+
+  // New blocks, the first of them to be taken first. Where it throws, nothing has changed.
+  void add_blocks() {
+    const std::size_t n = kBlocksApart ? 1 : kPageBlocks;
+    free_.reserve(made_ + n);
+    char* const first = kBlocksApart ? static_cast<char*>(::operator new(kBlockBytes, kAlignment))
+                                     : static_cast<char*>(take_huge_pages(kHugePageBytes));
+    for (std::size_t k = n; k-- > 0;) free_.push_back(reinterpret_cast<Fragment*>(first + k * kBlockBytes));
+    made_ += n;
+  }
+
   std::mutex mutex_;
   std::vector<Fragment*> free_;
+  std::size_t made_ = 0;  // blocks made: free_ has room for them all
 };
 
 // Never destroyed (its blocks are the system's again when the process ends): a list that still

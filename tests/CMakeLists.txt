@@ -45,6 +45,7 @@ add_executable(fb76_tests
   renderer/direct_scan_test.cpp
   renderer/fixed_point_test.cpp
   renderer/fp11_float_test.cpp
+  renderer/huge_pages_test.cpp
   renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp
   renderer/net_projection_test.cpp

@@ -46,7 +46,8 @@ constexpr bool kBlocksApart = false;
 // The blocks no list holds, for the next to take (the last given back first), kept for the
 // process's life: a later picture on two threads takes again the blocks the earlier ones left,
 // and new ones only beyond the most that were ever in flight at once. New blocks come a huge
-// page's worth at a time: their first touches fault in 2 MiB at once.
+// page's worth at a time: where the kernel grants huge pages, their first touches fault in 2 MiB
+// at once.
 class BlockPool {
  public:
   Fragment* take() {

@@ -29,12 +29,17 @@ TEST(HugePages, ASizeThatIsNotWholePagesIsRefused) {
   EXPECT_THROW(take_huge_pages(kHugePageBytes + 4096), std::bad_alloc);
 }
 
+std::string first_line(const char* path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 // The kernel's mode for transparent huge pages: "always", "madvise" or "never" (the word in
 // brackets), or "" where it does not say.
 std::string huge_page_mode() {
-  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string line;
-  std::getline(in, line);
+  const std::string line = first_line("/sys/kernel/mm/transparent_hugepage/enabled");
   const auto open = line.find('['), close = line.find(']');
   return open == std::string::npos || close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
 }
@@ -71,13 +76,6 @@ MappingAccount account_of(const void* at) {
     if (line.rfind("VmFlags:", 0) == 0) account.flags = line.substr(8) + " ";
   }
   return account;
-}
-
-std::string first_line(const char* path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  return line;
 }
 
 // The advice is certain to be taken (the mapping is flagged and eligible); whether a huge page

@@ -48,9 +48,10 @@ target_link_libraries(fb76_renderer
 # The SIMD lanes (renderer/net_projection.hpp, renderer/newton_lanes.hpp, renderer/texture_rows.hpp,
 # renderer/texture_columns.hpp, renderer/texture_reconstruction.hpp, renderer/patch_frames.hpp):
 # two to a vector in the library itself, and on x86-64 four to a vector in a build of their own
-# with AVX2 (and no FMA, which would round differently), and Newton's eight to a vector in one
-# with AVX-512 (whose own fused multiply-adds -ffp-contract=off keeps out), which the library
-# chooses when the processor has them (renderer/lane_builds.hpp).
+# with AVX2 (and no FMA, which would round differently), and Newton's and the texture rows' and
+# columns' eight to a vector in one with AVX-512 (whose own fused multiply-adds -ffp-contract=off
+# keeps out; GCC 12 splits some 512-bit work in halves unless told to prefer that width), which
+# the library chooses when the processor has them (renderer/lane_builds.hpp).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_library(fb76_lanes_4 OBJECT net_projection.cpp newton_lanes.cpp patch_frames.cpp texture_columns.cpp texture_reconstruction.cpp texture_rows.cpp)
   target_compile_definitions(fb76_lanes_4 PRIVATE FB76_LANE_WIDTH=4)
@@ -59,9 +60,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_link_libraries(fb76_lanes_4 PRIVATE fb76_warnings)
   target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_lanes_4>)
   target_compile_definitions(fb76_renderer PRIVATE FB76_HAVE_AVX2_LANES)
-  add_library(fb76_lanes_8 OBJECT newton_lanes.cpp)
+  add_library(fb76_lanes_8 OBJECT newton_lanes.cpp texture_columns.cpp texture_rows.cpp)
   target_compile_definitions(fb76_lanes_8 PRIVATE FB76_LANE_WIDTH=8)
-  target_compile_options(fb76_lanes_8 PRIVATE -mavx512f -mavx512dq -ffp-contract=off)
+  target_compile_options(fb76_lanes_8 PRIVATE -mavx512f -mavx512dq -ffp-contract=off -mprefer-vector-width=512)
   target_include_directories(fb76_lanes_8 PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(fb76_lanes_8 PRIVATE fb76_warnings)
   target_sources(fb76_renderer PRIVATE $<TARGET_OBJECTS:fb76_lanes_8>)

@@ -4,8 +4,9 @@
 // exactly as a double alone would be (the same IEEE operations, one by one). Used by
 // renderer/net_projection.cpp, renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
 // renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and
-// renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp
-// at three), and at the baseline's width by renderer/texture_filter.cpp.
+// renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp,
+// renderer/texture_rows.cpp and renderer/texture_columns.cpp at three), and at the baseline's
+// width by renderer/texture_filter.cpp.
 #pragma once
 
 #include <cstdint>
@@ -68,10 +69,24 @@ inline Lanes sqrt(Lanes x) {
 }
 
 // std::max(a, b) lane by lane, with its answer where either is not a number: b only if a < b
-// (written so that it becomes one maxpd).
-inline Lanes max(Lanes a, Lanes b) { return b > a ? b : a; }
+// (written so that it becomes one maxpd, which answers its second operand unless its first is
+// greater; at eight lanes GCC 12 makes a compare and a blend of the expression, so the
+// instruction is asked for).
+inline Lanes max(Lanes a, Lanes b) {
+#if defined(__AVX512F__) && FB76_LANE_WIDTH == 8
+  return reinterpret_cast<Lanes>(_mm512_maskz_max_pd(0xff, reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(a)));
+#else
+  return b > a ? b : a;
+#endif
+}
 // std::min(a, b) the same way: b only if b < a (one minpd).
-inline Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }
+inline Lanes min(Lanes a, Lanes b) {
+#if defined(__AVX512F__) && FB76_LANE_WIDTH == 8
+  return reinterpret_cast<Lanes>(_mm512_maskz_min_pd(0xff, reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(a)));
+#else
+  return b < a ? b : a;
+#endif
+}
 
 // Whether m holds in any lane: the lanes' sign bits at once (movmskpd; vpmovq2m at eight lanes),
 // where the target has it. As for select(), m must be a comparison's answer, not a tally.

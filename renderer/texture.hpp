@@ -29,9 +29,9 @@ class Texture {
   WrapMode wrap_t() const { return wrap_t_; }
   // Its texels, row by row.
   std::span<const float> texels() const { return {texels_.data(), static_cast<std::size_t>(width_) * height_}; }
-  // Past the last texel the texture holds kPadding more, all zero, so that a read of a few
+  // Past the last texel the texture holds kPadding more, all zero, so that a read of eight
   // texels at once that runs past a row's end stays inside (renderer/texture_rows.hpp).
-  static constexpr std::size_t kPadding = 4;
+  static constexpr std::size_t kPadding = 8;
 
   // The texel at integer coordinates, wrapped or clamped as the texture says.
   float texel(int i, int j) const { return row(j)[column(i)]; }

@@ -1,6 +1,6 @@
-// The lanes of renderer/texture_columns.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4 with
-// AVX2; renderer/CMakeLists.txt). tests/renderer/texture_columns_test.cpp compares the widths
-// with each other and with the rows one at a time.
+// The lanes of renderer/texture_columns.hpp, built once a width (FB76_LANE_WIDTH: 2, 4 with AVX2,
+// or 8 with AVX-512; renderer/CMakeLists.txt). tests/renderer/texture_columns_test.cpp compares
+// the widths with each other and with the rows one at a time.
 #include "renderer/texture_columns.hpp"
 
 #include "renderer/lane_builds.hpp"
@@ -63,12 +63,22 @@ void FB76_COLUMNS_AT_WIDTH(FB76_LANE_WIDTH)(const RowColumnsIn& in, int* first, 
 }
 
 #if FB76_LANE_WIDTH == 2
+// Where a build was not made, its name stands for the next narrower one.
 #ifndef FB76_HAVE_AVX2_LANES
 void columns_under_kernel_4(const RowColumnsIn& in, int* first, int* last) { columns_under_kernel_2(in, first, last); }
 #endif
+#ifndef FB76_HAVE_AVX512_LANES
+void columns_under_kernel_8(const RowColumnsIn& in, int* first, int* last) { columns_under_kernel_4(in, first, last); }
+#endif
 
 void columns_under_kernel(const RowColumnsIn& in, int* first, int* last) {
-  avx2_lanes_available() ? columns_under_kernel_4(in, first, last) : columns_under_kernel_2(in, first, last);
+  if (avx512_lanes_available()) {
+    columns_under_kernel_8(in, first, last);
+  } else if (avx2_lanes_available()) {
+    columns_under_kernel_4(in, first, last);
+  } else {
+    columns_under_kernel_2(in, first, last);
+  }
 }
 #endif
 

@@ -8,10 +8,10 @@
 // rounding, so every column left out weighs nothing. A band whose slope in ds is under 1e-9 a
 // column does not narrow the range at all.
 //
-// Compiled twice from renderer/texture_columns.cpp, as renderer/newton_lanes.cpp is at its first
-// two widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Each lane computes
-// exactly what the row alone would (the same IEEE operations; floors and ceilings exact), so the
-// columns are the same at either width. Only plain data crosses this interface.
+// Compiled three times from renderer/texture_columns.cpp, as renderer/newton_lanes.cpp is (see
+// there): two lanes for any x86-64, four with AVX2 (and no FMA), eight with AVX-512. Each lane
+// computes exactly what the row alone would (the same IEEE operations; floors and ceilings
+// exact), so the columns are the same at every width. Only plain data crosses this interface.
 #pragma once
 
 namespace fb76 {
@@ -43,16 +43,17 @@ inline constexpr double kColumnLimit = 1e9;
 // or four points a row more than weigh anything (a quarter of all the points summed).
 inline constexpr double kColumnMargin = 0.25;
 // Whole vectors are written: the caller's arrays hold at least `rows` rounded up to this.
-inline constexpr int kColumnsGroup = 4;
+inline constexpr int kColumnsGroup = 8;
 
 // For each row k, its texel columns first[k] .. last[k] (first > last where the bands do not
 // meet), with the widest build the processor can run. The row's centre is at offset
 // dt = (j0 + k stride) + 1/2 - ct from the footprint's.
 void columns_under_kernel(const RowColumnsIn& in, int* first, int* last);
 
-// Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/lane_builds.hpp).
+// Each build by itself, for the tests (four lanes only where avx2_lanes_available(), eight only
+// where avx512_lanes_available(), renderer/lane_builds.hpp).
 void columns_under_kernel_2(const RowColumnsIn& in, int* first, int* last);
 void columns_under_kernel_4(const RowColumnsIn& in, int* first, int* last);
+void columns_under_kernel_8(const RowColumnsIn& in, int* first, int* last);
 
 }  // namespace fb76

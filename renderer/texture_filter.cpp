@@ -148,39 +148,25 @@ Real sum_texels(const Texture& t, const TexelMap& m, const Kernel& k, FilterStat
   };
   while (lattice(stride) > kMaxTaps) ++stride;
   if (stride > 1) ++stats.strided;
-  const TextureRowsIn in{.cs = m.cs, .i00 = i00, .i01 = i01, .i10 = i10, .i11 = i11, .radius = k.radius,
-                         .pyramid = k.pyramid, .stride = stride, .width = t.width(),
-                         .clamp = t.wrap_s() == WrapMode::clamp, .step = stride % t.width()};
   // The rows' lattice points where the weight may be positive (the others add nothing), summed
   // in lanes (renderer/texture_rows.hpp). At most kMaxTaps rows, whose columns under the kernel
-  // are found first, several rows at once (renderer/texture_columns.hpp).
+  // are found first, several rows at once (renderer/texture_columns.hpp), into the thread's own
+  // buffers, kept from lookup to lookup.
   const RowColumnsIn under_kernel{m.cs, m.ct, column_band(i00, i01, k.radius), column_band(i10, i11, k.radius),
                                   j0, stride, (j1 - j0) / stride + 1};
-  // The buffers are the thread's own, kept from lookup to lookup; the loop below works through
-  // plain pointers to them.
   thread_local std::vector<int> firsts, lasts;
-  thread_local std::vector<TextureRow> row_list;
-  const auto n_rows = static_cast<std::size_t>(under_kernel.rows);
-  firsts.resize(n_rows + kColumnsGroup);
+  firsts.resize(static_cast<std::size_t>(under_kernel.rows) + std::max(kColumnsGroup, kTextureRowsGroup));
   lasts.resize(firsts.size());
-  row_list.resize(n_rows);
-  const int* first_of = firsts.data();
-  const int* last_of = lasts.data();
-  TextureRow* rows = row_list.data();
   columns_under_kernel(under_kernel, firsts.data(), lasts.data());
-  const std::uint64_t taps = lattice(stride);
-  int n = 0;
-  for (std::size_t r = 0; r < n_rows; ++r) {
-    const int j = j0 + static_cast<int>(r) * stride;
-    const Real dt = j + Real(0.5) - m.ct;
-    const int first = std::max(i0, first_of[r]), last = std::min(i1, last_of[r]);
-    // The first lattice point at or after `first` (a division only on a coarser lattice).
-    const int start = stride == 1 ? std::max(i0, first)
-                                  : i0 + (first > i0 ? (first - i0 + stride - 1) / stride * stride : 0);
-    if (start <= last) rows[n++] = {t.row(j), dt, start, last, start < 0 || last >= t.width()};
-  }
+  const TextureRowsIn in{.cs = m.cs, .ct = m.ct, .i00 = i00, .i01 = i01, .i10 = i10, .i11 = i11,
+                         .radius = k.radius, .pyramid = k.pyramid,
+                         .stride = stride, .i0 = i0, .i1 = i1, .j0 = j0, .rows = under_kernel.rows,
+                         .first = firsts.data(), .last = lasts.data(),
+                         .texels = t.texels().data(), .width = t.width(), .height = t.height(),
+                         .clamp_s = t.wrap_s() == WrapMode::clamp, .clamp_t = t.wrap_t() == WrapMode::clamp};
   TextureSums sums;
-  add_texture_rows(in, rows, n, sums);
+  add_texture_rows(in, sums);
+  const std::uint64_t taps = lattice(stride);
   const Real sum = sums.total(), weights = sums.total_weight();
   const std::uint64_t weighted = sums.weighted;
   stats.weighted += weighted;

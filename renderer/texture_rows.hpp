@@ -1,60 +1,69 @@
-// The texture filter's sums over a footprint's rows (renderer/texture_filter.cpp) in SIMD
+// The texture filter's sums over a footprint's lattice (renderer/texture_filter.cpp) in SIMD
 // lanes: each lattice point's weight, the kernel at its preimage on screen, and the weighted sum
-// and the sum of weights, kept in four accumulators (point m of a row, counted from its first,
-// in accumulator m % 4, each accumulator's points in the rows' and the points' order). Every
-// lane takes the same IEEE operations whatever the width, and the accumulators are the same
-// four, so the sums are bit for bit the same on every machine.
+// and the sum of weights. The lattice's rows are summed eight side by side, one a lane: row r
+// (of j0 + r stride, counted from the first, whether it has points under the kernel or not) in
+// accumulator r % 8, its points in order, each accumulator's rows in order. Every lane takes the
+// same IEEE operations whatever the width, and the accumulators are the same eight, so the sums
+// are bit for bit the same on every machine. Side by side, a row's ends cost no branch of their
+// own: its lane weighs nothing once the row has ended, and a group of eight steps until its
+// longest row has.
 //
-// Compiled twice from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is at its first two
-// widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA) where the processor has
-// it. Only plain data crosses this interface.
+// Compiled three times from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is (see
+// there): two lanes for any x86-64, four with AVX2 (and no FMA), eight with AVX-512, each where
+// the processor has it. Only plain data crosses this interface.
 #pragma once
 
 #include <cstdint>
 
 namespace fb76 {
 
-// What is the same for all rows of one footprint.
+// Rows summed side by side: lattice row r in accumulator r % kTextureRowsGroup.
+inline constexpr int kTextureRowsGroup = 8;
+
+// A row read in place on the unit lattice is read eight points at a time, up to this many
+// texels past its last point: into the texture's next row or past its end, where the texture
+// must hold that many more (Texture::kPadding). Every texel that may be read must be a finite
+// number: a point past a row's end weighs zero, and zero times it must add nothing.
+inline constexpr int kRowReadPast = kTextureRowsGroup - 1;
+
 struct TextureRowsIn {
-  double cs;                    // the footprint's centre in texel columns
+  // The footprint.
+  double cs, ct;                // its centre in texel columns and rows
   double i00, i01, i10, i11;    // screen offsets (x, y) per texel offset (ds, dt)
   double radius;                // the kernel's, in pixels
   bool pyramid;                 // 1 - max(|x|, |y|); else the box max(|x|, |y|) <= radius
-  int stride;                   // between lattice points
-  int width;                    // the texture's, in texels
-  bool clamp;                   // its columns clamp rather than repeat
-  int step;                     // stride modulo the width
-};
-
-// A row read in place (not walked) on the unit lattice may be read up to this many texels past
-// its last point, for whole vectors: into the texture's next row or past its end, where the
-// texture must hold that many more (Texture::kPadding). Every texel that may be read must be a
-// finite number: a point past a row's end weighs zero, and zero times it must add nothing.
-inline constexpr int kRowReadPast = 3;
-
-// One row's lattice points first, first + stride, ... <= last (first <= last). A row not walked
-// is read at columns first .. last (and up to kRowReadPast beyond, on the unit lattice); a walked
-// row at its columns wrapped or clamped into 0 .. width - 1.
-struct TextureRow {
-  const float* texels;  // the row's
-  double dt;            // its centre's offset from the footprint's, in texels
-  int first, last;
-  bool walked;          // some point lies beyond the texture's edges: its column is wrapped or clamped
+  // Its lattice: rows j0, j0 + stride, ... (`rows` of them), columns i0, i0 + stride, ... <= i1.
+  int stride, i0, i1, j0, rows;
+  // Each lattice row's columns under the kernel (renderer/texture_columns.hpp), first[r] ..
+  // last[r], which the lattice's own columns bound; readable to `rows` rounded up to
+  // kTextureRowsGroup.
+  const int *first, *last;
+  // The texture: its texels row by row (and Texture::kPadding more), its size, and whether each
+  // way it clamps rather than repeats.
+  const float* texels;
+  int width, height;
+  bool clamp_s, clamp_t;
 };
 
 struct TextureSums {
-  double sum[4] = {}, weights[4] = {};
+  double sum[kTextureRowsGroup] = {}, weights[kTextureRowsGroup] = {};
   std::uint64_t weighted = 0;  // points whose weight is not zero
-  double total() const { return (sum[0] + sum[1]) + (sum[2] + sum[3]); }
-  double total_weight() const { return (weights[0] + weights[1]) + (weights[2] + weights[3]); }
+  double total() const { return tree(sum); }
+  double total_weight() const { return tree(weights); }
+
+ private:
+  static double tree(const double (&a)[kTextureRowsGroup]) {
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  }
 };
 
-// Adds rows[0 .. n) to `sums`, with the widest build the processor can run.
-void add_texture_rows(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
+// Adds the footprint's lattice to `sums`, with the widest build the processor can run.
+void add_texture_rows(const TextureRowsIn& in, TextureSums& sums);
 
-// Each build by itself, for the tests (the four lanes only where avx2_lanes_available(),
-// renderer/lane_builds.hpp).
-void add_texture_rows_2(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
-void add_texture_rows_4(const TextureRowsIn& in, const TextureRow* rows, int n, TextureSums& sums);
+// Each build by itself, for the tests (four lanes only where avx2_lanes_available(), eight
+// only where avx512_lanes_available(), renderer/lane_builds.hpp).
+void add_texture_rows_2(const TextureRowsIn& in, TextureSums& sums);
+void add_texture_rows_4(const TextureRowsIn& in, TextureSums& sums);
+void add_texture_rows_8(const TextureRowsIn& in, TextureSums& sums);
 
 }  // namespace fb76

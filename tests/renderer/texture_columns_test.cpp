@@ -1,5 +1,5 @@
 // Each texture row's columns under the kernel, several rows in lanes
-// (renderer/texture_columns.hpp): both widths give the same columns, each row's are those of
+// (renderer/texture_columns.hpp): every width gives the same columns, each row's are those of
 // the bands worked out for that row alone, in plain double, with the library's floor and ceil,
 // and no column left out weighs anything.
 #include "renderer/texture_columns.hpp"
@@ -110,15 +110,21 @@ TEST(TextureColumns, AColumnLeftOutWeighsNothing) {
   EXPECT_GT(checked, 10000000);
 }
 
-TEST(TextureColumns, BothWidthsGiveTheSameColumns) {
+TEST(TextureColumns, EveryWidthGivesTheSameColumns) {
   if (!avx2_lanes_available()) GTEST_SKIP() << "the processor has no AVX2: one width only";
+  const bool eight = avx512_lanes_available();
   for (const RowColumnsIn& in : cases(7)) {
-    std::vector<int> f2 = room(in), l2 = room(in), f4 = room(in), l4 = room(in);
+    std::vector<int> f2 = room(in), l2 = room(in), f4 = room(in), l4 = room(in), f8 = room(in), l8 = room(in);
     columns_under_kernel_2(in, f2.data(), l2.data());
     columns_under_kernel_4(in, f4.data(), l4.data());
+    if (eight) columns_under_kernel_8(in, f8.data(), l8.data());
     for (int k = 0; k < in.rows; ++k) {
-      ASSERT_EQ(f2[static_cast<std::size_t>(k)], f4[static_cast<std::size_t>(k)]);
-      ASSERT_EQ(l2[static_cast<std::size_t>(k)], l4[static_cast<std::size_t>(k)]);
+      const auto at = static_cast<std::size_t>(k);
+      ASSERT_EQ(f2[at], f4[at]);
+      ASSERT_EQ(l2[at], l4[at]);
+      if (!eight) continue;
+      ASSERT_EQ(f2[at], f8[at]);
+      ASSERT_EQ(l2[at], l8[at]);
     }
   }
 }

@@ -33,10 +33,10 @@ struct Accumulators {
 };
 
 // One group's rows, lane by lane: the next point's column centre (exact: a whole number and a
-// half), the last point's, and the row's share of the points' preimages. A lane without a row
-// has no points (its last centre before its first).
+// half), the centre a column past the last point's, and the row's share of the points'
+// preimages. A lane without a row has no points (its end at its first centre).
 struct Group {
-  Lanes centre[kVectors], last_centre[kVectors], x_dt[kVectors], y_dt[kVectors];
+  Lanes centre[kVectors], end[kVectors], x_dt[kVectors], y_dt[kVectors];
   int steps = 0;  // the most points of a row
 };
 
@@ -59,8 +59,7 @@ template <bool Pyramid>
                                              Accumulators& acc) {
   const Lanes ds = g.centre[v] - in.cs;
   const Lanes x = in.i00 * ds + g.x_dt[v], y = in.i10 * ds + g.y_dt[v];
-  const Lanes left = g.last_centre[v] + 1.0 - g.centre[v];
-  const Lanes w = max(splat(0), min(kernel<Pyramid>(in, x, y), left));
+  const Lanes w = max(splat(0), min(kernel<Pyramid>(in, x, y), g.end[v] - g.centre[v]));
   acc.sum[v] += w * texels;
   acc.weights[v] += w;
   count(acc.weighted, w > 0);
@@ -106,7 +105,7 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
     for (int k = 0; k < kLanes; ++k)
       at.first[v * kLanes + k] = in.texels + offset[k], at.points[v * kLanes + k] = points[k];
     g.centre[v] = __builtin_convertvector(f, Lanes) + 0.5;
-    g.last_centre[v] = __builtin_convertvector(l, Lanes) + 0.5;
+    g.end[v] = __builtin_convertvector(l, Lanes) + 1.5;
     const Lanes dt = __builtin_convertvector(j, Lanes) + 0.5 - in.ct;
     g.x_dt[v] = in.i01 * dt, g.y_dt[v] = in.i11 * dt;
   }
@@ -218,7 +217,7 @@ void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
       const bool has = r < in.rows && start <= l;
       const int points = has ? (l - start) / in.stride + 1 : 0;
       g.steps = points > g.steps ? points : g.steps;
-      g.centre[v][k] = start + 0.5, g.last_centre[v][k] = has ? l + 0.5 : start - 0.5;
+      g.centre[v][k] = start + 0.5, g.end[v][k] = has ? l + 1.5 : start + 0.5;
       const double dt = has ? j + 0.5 - in.ct : 0.0;
       g.x_dt[v][k] = in.i01 * dt, g.y_dt[v][k] = in.i11 * dt;
       const std::ptrdiff_t row = has ? std::ptrdiff_t{wrapped(j, in.height, in.clamp_t)} * in.width : 0;
@@ -251,7 +250,7 @@ void add_walked(const TextureRowsIn& in, Group& g, Walk& walk, Accumulators& acc
     for (int v = 0; v < kVectors; ++v) {
       const Lanes texels = texels_at(walk.row[v] + walk.column[v] * std::int64_t{sizeof(float)});
       add_point<Pyramid>(in, g, v, texels, acc);
-      const Addresses on = g.centre[v] <= g.last_centre[v];
+      const Addresses on = g.centre[v] < g.end[v];
       walk.i[v] += on & in.stride;
       if (in.clamp_s) {
         walk.column[v] = walk.i[v] < 0 ? Addresses{} : walk.i[v] > last_column ? last_column : walk.i[v];

@@ -29,7 +29,20 @@ using Lanes = double __attribute__((vector_size(8 * FB76_LANE_WIDTH)));
 // A comparison's answer, lane by lane: all bits set where it holds, none where it does not.
 using Mask = std::int64_t __attribute__((vector_size(8 * FB76_LANE_WIDTH)));
 
+// As many 32-bit ints, for indices and whole numbers.
+using Ints = std::int32_t __attribute__((vector_size(4 * FB76_LANE_WIDTH)));
+
 inline Lanes splat(double x) { return Lanes{} + x; }
+
+// Ints as doubles, exactly: at eight lanes in one instruction (GCC 12 converts the vector
+// extension's eight in two halves).
+inline Lanes widened(Ints i) {
+#if defined(__AVX512F__) && FB76_LANE_WIDTH == 8
+  return reinterpret_cast<Lanes>(_mm512_maskz_cvtepi32_pd(0xff, reinterpret_cast<__m256i>(i)));
+#else
+  return __builtin_convertvector(i, Lanes);
+#endif
+}
 
 // All the lanes written to p[0 .. kLanes) at once (one unaligned store).
 inline void store(double* p, Lanes v) { __builtin_memcpy(p, &v, sizeof v); }

@@ -11,7 +11,6 @@ namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
 namespace {
 
 static_assert(kColumnsGroup % kLanes == 0);
-using Ints = int __attribute__((vector_size(4 * kLanes)));
 
 Lanes clamp(Lanes v, double lo, double hi) { return select(v < lo, splat(lo), select(hi < v, splat(hi), v)); }
 
@@ -19,11 +18,11 @@ Lanes clamp(Lanes v, double lo, double hi) { return select(v < lo, splat(lo), se
 // went the wrong way.
 Ints floors(Lanes x) {
   const Ints i = __builtin_convertvector(x, Ints);
-  return i + __builtin_convertvector(x < __builtin_convertvector(i, Lanes), Ints);  // -1 where x < trunc(x)
+  return i + __builtin_convertvector(x < widened(i), Ints);  // -1 where x < trunc(x)
 }
 Ints ceilings(Lanes x) {
   const Ints i = __builtin_convertvector(x, Ints);
-  return i - __builtin_convertvector(x > __builtin_convertvector(i, Lanes), Ints);
+  return i - __builtin_convertvector(x > widened(i), Ints);
 }
 
 void store(int* p, Ints v) { __builtin_memcpy(p, &v, sizeof v); }

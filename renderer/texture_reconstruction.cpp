@@ -30,7 +30,6 @@ Lanes kernel(const ReconstructionIn& in, Lanes dx, Lanes dy) {
 // The bilinear reconstruction at texel positions (s, t), a lane each, none of whose texels wraps:
 // Texture::bilinear's numbers (s - 1/2 and t - 1/2 are not negative, so truncation floors them).
 // The lanes' truncations, and their texel indices, are found as one vector each.
-using Ints = std::int32_t __attribute__((vector_size(4 * kLanes)));
 
 // The four texels of each lane's square: c00 and c10 of its row, c01 and c11 of the next.
 struct Squares {
@@ -75,7 +74,7 @@ Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
   const Lanes x = s - 0.5, y = t - 0.5;
   const Ints i = __builtin_convertvector(x, Ints), j = __builtin_convertvector(y, Ints);
   const Ints at = j * in.width + i;
-  const Lanes fx = __builtin_convertvector(i, Lanes), fy = __builtin_convertvector(j, Lanes);
+  const Lanes fx = widened(i), fy = widened(j);
   const float* p[kLanes];
   for (int k = 0; k < kLanes; ++k) p[k] = in.texels + static_cast<std::size_t>(at[k]);
   const auto [c00, c10, c01, c11] = squares(p, static_cast<std::size_t>(in.width));

@@ -23,7 +23,6 @@ static_assert(kTextureRowsGroup % kLanes == 0);
 // A group's rows across the lanes: row v kLanes + k of the group in lane k of vector v, which
 // is accumulator v kLanes + k.
 constexpr int kVectors = kTextureRowsGroup / kLanes;
-using Ints = std::int32_t __attribute__((vector_size(4 * kLanes)));
 using Floats = float __attribute__((vector_size(4 * kLanes)));
 using Addresses = std::int64_t __attribute__((vector_size(8 * kLanes)));
 
@@ -104,9 +103,9 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
     const Ints offset = has & (j * in.width + f);
     for (int k = 0; k < kLanes; ++k)
       at.first[v * kLanes + k] = in.texels + offset[k], at.points[v * kLanes + k] = points[k];
-    g.centre[v] = __builtin_convertvector(f, Lanes) + 0.5;
-    g.end[v] = __builtin_convertvector(l, Lanes) + 1.5;
-    const Lanes dt = __builtin_convertvector(j, Lanes) + 0.5 - in.ct;
+    g.centre[v] = widened(f) + 0.5;
+    g.end[v] = widened(l) + 1.5;
+    const Lanes dt = widened(j) + 0.5 - in.ct;
     g.x_dt[v] = in.i01 * dt, g.y_dt[v] = in.i11 * dt;
   }
   for (int k = 0; k < kLanes; ++k) {

@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "renderer/lanes.hpp"
 #include "renderer/texture_columns.hpp"
 #include "renderer/texture_reconstruction.hpp"
 #include "renderer/texture_rows.hpp"
@@ -39,12 +38,6 @@ static_assert(Texture::kPadding >= kRowReadPast, "the rows read in place may rea
 struct Kernel {
   Real radius;  // in pixels
   bool pyramid;
-  // Its weights at offsets (dx, dy), lane by lane.
-  lanes::Lanes weights(lanes::Lanes dx, lanes::Lanes dy) const {
-    const lanes::Lanes m = lanes::max(lanes::abs(dx), lanes::abs(dy));
-    if (pyramid) return lanes::max(lanes::splat(0), 1 - m);
-    return lanes::select(m <= radius, lanes::splat(1), lanes::splat(0));
-  }
 };
 
 // What the sums cost. Per lattice texel: its offsets from the centre, the kernel's argument on
@@ -65,60 +58,21 @@ struct TexelMap {
   Real j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
 };
 
-// The reconstruction's weighted sum and sum of weights at the texture's edges, in the
-// accumulators of renderer/texture_reconstruction.hpp: a point of an even row in pair 0, of an
-// odd row in pair 1, by its column's parity, added together once, at the end, in a fixed order.
-struct EdgeSums {
-  lanes::Lanes sum[2]{}, weights[2]{};
-  lanes::Mask weighted{};
-  void add(int which, lanes::Lanes w, lanes::Lanes texels) {
-    sum[which] += w * texels;
-    weights[which] += w;
-    lanes::count(weighted, w > 0);
-  }
-  ReconstructionSums sums() const {
-    ReconstructionSums out;
-    for (int k = 0; k < 4; ++k) out.sum[k] = sum[k / 2][k % 2], out.weights[k] = weights[k / 2][k % 2];
-    out.weighted = lanes::total(weighted);
-    return out;
-  }
-};
-
-// The 8x8 points of renderer/texture_reconstruction.hpp where some of them read texels that wrap
-// or are clamped: two at a time, each by Texture::bilinear.
-ReconstructionSums reconstruction_at_edges(const Texture& t, const TexelMap& m, const Kernel& k) {
-  static_assert(lanes::kLanes == 2);
-  EdgeSums sums;
-  for (int b = 0; b < kReconstructionPoints; ++b) {
-    const Real dy = reconstruction_offset(k.radius, b);
-    for (int a = 0; a < kReconstructionPoints; a += 2) {
-      const lanes::Lanes dx{reconstruction_offset(k.radius, a), reconstruction_offset(k.radius, a + 1)};
-      const lanes::Lanes s = m.cs + m.j00 * dx + m.j01 * dy, tt = m.ct + m.j10 * dx + m.j11 * dy;
-      sums.add(b % 2, k.weights(dx, lanes::splat(dy)), lanes::Lanes{t.bilinear(s[0], tt[0]), t.bilinear(s[1], tt[1])});
-    }
-  }
-  return sums.sums();
-}
-
-// The same points where none of them reads past the texture's edges, in lanes.
-ReconstructionSums reconstruction_in_place(const Texture& t, const TexelMap& m, const Kernel& k) {
-  ReconstructionSums sums;
-  integrate_reconstruction({t.texels().data(), t.width(), m.cs, m.ct, m.j00, m.j01, m.j10, m.j11, k.radius, k.pyramid},
-                           sums);
-  return sums;
-}
-
-// 8x8 points over the kernel's square, on the bilinear reconstruction. When none of them is
-// within half a texel of the texture's edges (most), they are read in place, in lanes: the same
+// 8x8 points over the kernel's square, on the bilinear reconstruction, in lanes. When none of
+// them is within half a texel of the texture's edges (most), they are read in place: the same
 // numbers, fewer tests.
 Real sample_reconstruction(const Texture& t, const TexelMap& m, const Kernel& k, FilterStats& stats) {
   constexpr int n = kReconstructionPoints;
   const Real far = k.radius * (1 - Real(1) / n) + Real(1e-6);  // the farthest point's offset, and some rounding
   const Real es = far * (std::abs(m.j00) + std::abs(m.j01)), et = far * (std::abs(m.j10) + std::abs(m.j11));
   // Every point's weight is positive (at most 7/8 of the radius out); zero would add nothing.
-  const ReconstructionSums sums = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et)
-                                      ? reconstruction_in_place(t, m, k)
-                                      : reconstruction_at_edges(t, m, k);
+  ReconstructionSums sums;
+  integrate_reconstruction({.texels = t.texels().data(), .width = t.width(), .height = t.height(),
+                            .clamp_s = t.wrap_s() == WrapMode::clamp, .clamp_t = t.wrap_t() == WrapMode::clamp,
+                            .inside = t.inside(m.cs - es, m.cs + es, m.ct - et, m.ct + et),
+                            .cs = m.cs, .ct = m.ct, .j00 = m.j00, .j01 = m.j01, .j10 = m.j10, .j11 = m.j11,
+                            .radius = k.radius, .pyramid = k.pyramid},
+                           sums);
   // Counted once for the 64 points: each one's position and weight, each weighted one's sample.
   stats.ops += std::uint64_t{n * n} * (kSamplePointOps + ops::compares(k.pyramid ? 1 : 0)) +
                sums.weighted * kWeightedSampleOps + kNormalizeOps;

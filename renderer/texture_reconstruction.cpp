@@ -4,6 +4,7 @@
 #include "renderer/texture_reconstruction.hpp"
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -82,6 +83,49 @@ Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
   return (1.0 - ay) * ((1.0 - ax) * c00 + ax * c10) + ay * ((1.0 - ax) * c01 + ax * c11);
 }
 
+// Row or column i of n, wrapped or clamped as Texture::row() and Texture::column() do (a
+// division only beyond the next repeat either side).
+int wrapped(int i, int n, bool clamp) {
+  if (i >= 0 && i < n) return i;
+  if (clamp) return i < 0 ? 0 : n - 1;
+  if (i >= -n && i < 0) return i + n;
+  if (i >= n && i < 2 * n) return i - n;
+  const int w = i % n;
+  return w < 0 ? w + n : w;
+}
+
+// Exact floors of numbers within an int: the truncation, corrected by one where it went the
+// wrong way.
+Ints floors(Lanes x) {
+  const Ints i = __builtin_convertvector(x, Ints);
+  return i + __builtin_convertvector(x < widened(i), Ints);  // -1 where x < trunc(x)
+}
+
+// The same where texels may wrap or be clamped (near the texture's edges): Texture::bilinear's
+// operations lane by lane, each lane's four texels read by its own wrapped rows and columns.
+Lanes bilinear_wrapped(const ReconstructionIn& in, Lanes s, Lanes t) {
+  const Lanes x = s - 0.5, y = t - 0.5;
+  // Far outside the texture (a huge footprint) the integer conversion must not overflow.
+  constexpr double limit = 1e9;
+  const auto clamped = [](Lanes v) { return select(v < -limit, splat(-limit), select(limit < v, splat(limit), v)); };
+  const Ints i = floors(clamped(x)), j = floors(clamped(y));
+  Lanes fx = widened(i), fy = widened(j);
+  if (any((abs(x) < limit) == Mask{}) || any((abs(y) < limit) == Mask{}))
+    for (int k = 0; k < kLanes; ++k) {
+      if (!(std::abs(x[k]) < limit)) fx[k] = std::floor(x[k]);
+      if (!(std::abs(y[k]) < limit)) fy[k] = std::floor(y[k]);
+    }
+  Squares q;
+  for (int k = 0; k < kLanes; ++k) {
+    const float* row0 = in.texels + std::ptrdiff_t{wrapped(j[k], in.height, in.clamp_t)} * in.width;
+    const float* row1 = in.texels + std::ptrdiff_t{wrapped(j[k] + 1, in.height, in.clamp_t)} * in.width;
+    const int c0 = wrapped(i[k], in.width, in.clamp_s), c1 = wrapped(i[k] + 1, in.width, in.clamp_s);
+    q.c00[k] = row0[c0], q.c10[k] = row0[c1], q.c01[k] = row1[c0], q.c11[k] = row1[c1];
+  }
+  const Lanes ax = x - fx, ay = y - fy;
+  return (1.0 - ay) * ((1.0 - ax) * q.c00 + ax * q.c10) + ay * ((1.0 - ax) * q.c01 + ax * q.c11);
+}
+
 constexpr int kPairs = kReconstructionPoints / 2;  // points are taken two by two along each axis
 
 // Accumulator p of the four takes the points (a + p % 2, b + p / 2): lane k of vector v is
@@ -146,6 +190,7 @@ const KernelWeights& kernel_weights(const ReconstructionIn& in, const AxisTerms&
   return kept;
 }
 
+template <bool Inside>
 void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
   const AxisTerms terms = axis_terms(in);
   const KernelWeights& weights = kernel_weights(in, terms);
@@ -154,7 +199,8 @@ void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
     for (int a = 0; a < kPairs; ++a)
       for (int v = 0; v < kVectors; ++v) {
         const PairTerms &column = terms.by_column[a][v], &row = terms.by_row[b][v];
-        sum[v] += weights.at[b][a][v] * bilinear(in, column.s + row.s, column.t + row.t);
+        const Lanes s = column.s + row.s, t = column.t + row.t;
+        sum[v] += weights.at[b][a][v] * (Inside ? bilinear(in, s, t) : bilinear_wrapped(in, s, t));
       }
   for (int v = 0; v < kVectors; ++v)
     for (int k = 0; k < kLanes; ++k)
@@ -169,7 +215,7 @@ void integrate(const ReconstructionIn& in, ReconstructionSums& out) {
 #define FB76_RECONSTRUCTION_AT_WIDTH(width) FB76_RECONSTRUCTION_AT_WIDTH_(width)
 
 void FB76_RECONSTRUCTION_AT_WIDTH(FB76_LANE_WIDTH)(const ReconstructionIn& in, ReconstructionSums& sums) {
-  lanes::integrate(in, sums);
+  in.inside ? lanes::integrate<true>(in, sums) : lanes::integrate<false>(in, sums);
 }
 
 #if FB76_LANE_WIDTH == 2

@@ -1,10 +1,11 @@
 // The texture filter's integral of a small footprint (renderer/texture_filter.cpp) in SIMD
 // lanes: the kernel over its square on screen, at 8x8 points, on the texture's bilinear
-// reconstruction, where no point's four texels wrap or are clamped (Texture::inside). The
-// weighted sum and the sum of weights are kept in four accumulators: a point of an even row in
-// accumulator 0 or 1, of an odd row in 2 or 3, by its column's parity; each accumulator adds its
-// points in the same order at either width, so the sums are bit for bit the same on every
-// machine, and those of the texture filter's own reconstruction at the texture's edges.
+// reconstruction (Texture::bilinear's numbers). Where no point's four texels wrap or are clamped
+// (Texture::inside, most footprints) they are read in place, a row's two at once; near the
+// texture's edges each lane wraps or clamps its own. The weighted sum and the sum of weights are
+// kept in four accumulators: a point of an even row in accumulator 0 or 1, of an odd row in 2 or
+// 3, by its column's parity; each accumulator adds its points in the same order at either width,
+// so the sums are bit for bit the same on every machine.
 //
 // Compiled twice from renderer/texture_reconstruction.cpp, as renderer/newton_lanes.cpp is at its
 // first two widths (see there): two lanes for any x86-64, four with AVX2 (and no FMA). Only plain
@@ -19,7 +20,9 @@ inline constexpr int kReconstructionPoints = 8;  // each way
 
 struct ReconstructionIn {
   const float* texels;     // the texture's, row by row
-  int width;               // in texels
+  int width, height;       // in texels
+  bool clamp_s, clamp_t;   // each way whether the texture clamps rather than repeats
+  bool inside;             // no point's texels wrap or are clamped (Texture::inside): read in place
   double cs, ct;           // the footprint's centre in texel coordinates
   double j00, j01, j10, j11;  // d(s, t)/d(x, y) in texels per pixel
   double radius;           // the kernel's, in pixels

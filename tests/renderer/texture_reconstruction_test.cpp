@@ -1,7 +1,8 @@
 // The small footprints' integral on the bilinear reconstruction in lanes
 // (renderer/texture_reconstruction.hpp): both widths give the same sums bit for bit, and each
 // accumulator holds exactly what Texture::bilinear's samples at its points, weighted by the
-// kernel and added in the stated order, come to.
+// kernel and added in the stated order, come to, read in place or wrapped and clamped at the
+// texture's edges.
 #include "renderer/texture_reconstruction.hpp"
 
 #include <gtest/gtest.h>
@@ -22,12 +23,20 @@ namespace {
 
 constexpr int kSize = 64;
 
-Texture random_texture() {
-  std::vector<float> t(kSize * kSize);
+Texture random_texture(WrapMode s = WrapMode::repeat, WrapMode t = WrapMode::repeat) {
+  std::vector<float> texels(kSize * kSize);
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> unit(0, 1);
-  for (float& v : t) v = unit(rng);
-  return Texture(kSize, kSize, t);
+  for (float& v : texels) v = unit(rng);
+  return Texture(kSize, kSize, texels, s, t);
+}
+
+ReconstructionIn footprint(const Texture& t, bool inside, double cs, double ct, double j00, double j01, double j10,
+                           double j11, bool pyramid) {
+  return {.texels = t.texels().data(), .width = t.width(), .height = t.height(),
+          .clamp_s = t.wrap_s() == WrapMode::clamp, .clamp_t = t.wrap_t() == WrapMode::clamp, .inside = inside,
+          .cs = cs, .ct = ct, .j00 = j00, .j01 = j01, .j10 = j10, .j11 = j11,
+          .radius = pyramid ? 1.0 : 0.5, .pyramid = pyramid};
 }
 
 // Random small footprints well inside the texture: any orientation, up to a few texels a pixel,
@@ -37,9 +46,25 @@ std::vector<ReconstructionIn> cases(const Texture& t, std::uint32_t seed) {
   std::uniform_real_distribution<double> centre(8, kSize - 8), coefficient(-2.5, 2.5), unit(0, 1);
   std::vector<ReconstructionIn> out;
   for (int k = 0; k < 500; ++k) {
-    const bool pyramid = unit(rng) < 0.5;
-    out.push_back({t.texels().data(), kSize, centre(rng), centre(rng), coefficient(rng), coefficient(rng),
-                   coefficient(rng), coefficient(rng), pyramid ? 1.0 : 0.5, pyramid});
+    const double cs = centre(rng), ct = centre(rng), j00 = coefficient(rng), j01 = coefficient(rng);
+    const double j10 = coefficient(rng), j11 = coefficient(rng);
+    out.push_back(footprint(t, true, cs, ct, j00, j01, j10, j11, unit(rng) < 0.5));
+  }
+  return out;
+}
+
+// Footprints over and beyond the texture's edges, read wrapped or clamped: near them, a few
+// periods out and, in a few, beyond any int (where the floors are the library's).
+std::vector<ReconstructionIn> edge_cases(const Texture& t, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> near(-6, kSize + 6), far(-5.0 * kSize, 5.0 * kSize), huge(-4e9, 4e9);
+  std::uniform_real_distribution<double> coefficient(-2.5, 2.5), unit(0, 1);
+  std::vector<ReconstructionIn> out;
+  for (int k = 0; k < 500; ++k) {
+    auto& where = k % 10 == 0 ? huge : k % 3 == 0 ? far : near;
+    const double cs = where(rng), ct = where(rng), j00 = coefficient(rng), j01 = coefficient(rng);
+    const double j10 = coefficient(rng), j11 = coefficient(rng);
+    out.push_back(footprint(t, false, cs, ct, j00, j01, j10, j11, unit(rng) < 0.5));
   }
   return out;
 }
@@ -87,6 +112,22 @@ TEST(TextureReconstruction, EachAccumulatorIsItsPointsSamplesWeightedInOrder) {
     ASSERT_TRUE(same_bits(lanes, expected)) << lanes.total() << " against " << expected.total();
   }
   EXPECT_EQ(zero_weights, 0u);  // every point lies inside the kernel's support
+}
+
+TEST(TextureReconstruction, AtTheEdgesEachPointIsTheTexturesOwnWrappedOrClampedSample) {
+  for (WrapMode s : {WrapMode::repeat, WrapMode::clamp})
+    for (WrapMode w : {WrapMode::repeat, WrapMode::clamp}) {
+      const Texture t = random_texture(s, w);
+      std::uint64_t zero_weights = 0;
+      for (const ReconstructionIn& in : edge_cases(t, 17)) {
+        const ReconstructionSums expected = by_definition(t, in, zero_weights);
+        ReconstructionSums two, lanes;
+        integrate_reconstruction_2(in, two);
+        ASSERT_TRUE(same_bits(two, expected)) << in.cs << ", " << in.ct;
+        integrate_reconstruction(in, lanes);
+        ASSERT_TRUE(same_bits(lanes, expected)) << in.cs << ", " << in.ct;
+      }
+    }
 }
 
 // The kernel's weights are kept for the thread's last kernel (renderer/texture_reconstruction.cpp):

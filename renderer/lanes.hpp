@@ -5,8 +5,7 @@
 // renderer/net_projection.cpp, renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
 // renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and
 // renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp,
-// renderer/texture_rows.cpp and renderer/texture_columns.cpp at three), and at the baseline's
-// width by renderer/texture_filter.cpp.
+// renderer/texture_rows.cpp and renderer/texture_columns.cpp at three).
 #pragma once
 
 #include <cstdint>

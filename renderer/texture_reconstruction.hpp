@@ -37,8 +37,7 @@ struct ReconstructionSums {
 };
 
 // Point (a, b) of the 8x8, a across and b down, at this offset from the centre on screen, in
-// pixels: the middles of an 8x8 division of the kernel's square. The texture filter's edge
-// reconstruction uses the same.
+// pixels: the middles of an 8x8 division of the kernel's square.
 inline double reconstruction_offset(double radius, int a) {
   return radius * (-1 + (2 * a + 1) / double(kReconstructionPoints));
 }

@@ -51,8 +51,9 @@ template <bool Pyramid>
 }
 
 // The next point of each lane's row added, and the lanes stepped on. Past a row's last point
-// `left` is 0 or less (the centres are whole numbers and halves), so the point weighs nothing;
-// up to it, at least 1, which no weight exceeds: the weight is the kernel's, floored at zero.
+// end - centre is 0 or less (the centres are whole numbers and halves), so the point weighs
+// nothing; up to it, at least 1, which no weight exceeds: the weight is the kernel's, floored at
+// zero.
 template <bool Pyramid>
 [[gnu::always_inline]] inline void add_point(const TextureRowsIn& in, Group& g, int v, Lanes texels,
                                              Accumulators& acc) {
@@ -236,7 +237,7 @@ void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
                                             _mm_castsi128_ps(_mm_set1_epi32(-1)), 1);
   return __builtin_convertvector(reinterpret_cast<Floats>(f), Lanes);
 #else
-  Lanes t;
+  Lanes t{};
   for (int k = 0; k < kLanes; ++k) t[k] = double(*reinterpret_cast<const float*>(at[k]));
   return t;
 #endif

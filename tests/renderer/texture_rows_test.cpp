@@ -21,27 +21,30 @@ namespace {
 struct Case {
   TextureRowsIn in;
   std::vector<int> first, last;
-  // The texture's texels and its padding, just as many: a read past them is a read out of
-  // bounds, which the address sanitizer (CI) reports.
+  // The texture's texels and as many more as a row may read past its end, just as many: a load
+  // past them is a read out of bounds, which the address sanitizer (CI) reports.
   std::unique_ptr<float[]> texels;
   bool inside = false;  // on the unit lattice, every row inside the texture
 };
 
-// Random footprints over random textures: strides 1 to 5, both kernels, both wraps each way,
-// lattices inside the texture (read in place) and reaching past any edge, rows with no points
-// among them.
+// Random footprints over random textures of 1 to 64 texels a side and texels of either sign:
+// strides 1 to 5 and, a few, beyond the width; both kernels, both wraps each way, lattices
+// inside the texture (read in place) and reaching past any edge, rows with no points among them,
+// and columns past the lattice's last row left as a sum before them left them.
 std::vector<Case> cases(std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0, 1), coefficient(-0.4, 0.4);
-  std::uniform_int_distribution<int> size_of(8, 64), stride_of(1, 5), length(0, 40), rows_of(1, 30);
+  std::uniform_real_distribution<double> unit(0, 1), coefficient(-0.4, 0.4), texel(-1, 1);
+  std::uniform_int_distribution<int> size_of(1, 64), stride_of(1, 5), length(0, 40), rows_of(1, 30);
+  std::uniform_int_distribution<int> junk(-1000000000, 1000000000);
   std::vector<Case> out(400);
   for (Case& c : out) {
     const int width = size_of(rng), height = size_of(rng);
     const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    c.texels = std::make_unique<float[]>(texels + Texture::kPadding);
-    for (std::size_t k = 0; k < texels; ++k) c.texels[k] = static_cast<float>(unit(rng));
+    static_assert(kRowReadPast <= Texture::kPadding);
+    c.texels = std::make_unique<float[]>(texels + kRowReadPast);
+    for (std::size_t k = 0; k < texels; ++k) c.texels[k] = static_cast<float>(texel(rng));
     c.inside = unit(rng) < 0.5;
-    const int stride = c.inside ? 1 : stride_of(rng);
+    const int stride = c.inside ? 1 : unit(rng) < 0.1 ? width + stride_of(rng) : stride_of(rng);
     int rows = rows_of(rng), i0, i1, j0;
     if (c.inside) {
       rows = std::min(rows, height);
@@ -55,6 +58,7 @@ std::vector<Case> cases(std::uint32_t seed) {
     }
     c.first.resize(static_cast<std::size_t>(rows + kTextureRowsGroup));
     c.last.resize(c.first.size());
+    for (std::size_t r = 0; r < c.first.size(); ++r) c.first[r] = junk(rng), c.last[r] = junk(rng);
     for (int r = 0; r < rows; ++r) {
       // Some rows wider than the lattice, some within it, some empty.
       const int f = i0 + std::uniform_int_distribution<int>(-3, std::max(0, i1 - i0))(rng);

@@ -3,8 +3,8 @@
 // the widths with each other and with the texture's own bilinear reconstruction.
 #include "renderer/texture_reconstruction.hpp"
 
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -31,7 +31,7 @@ Lanes kernel(const ReconstructionIn& in, Lanes dx, Lanes dy) {
 // The bilinear reconstruction at texel positions (s, t), a lane each, none of whose texels wraps:
 // Texture::bilinear's numbers (s - 1/2 and t - 1/2 are not negative, so truncation floors them).
 // The lanes' truncations, and their texel indices, are found as one vector each.
-
+//
 // The four texels of each lane's square: c00 and c10 of its row, c01 and c11 of the next.
 struct Squares {
   Lanes c00{}, c10{}, c01{}, c11{};

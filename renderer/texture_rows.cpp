@@ -145,7 +145,7 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
 }
 
 // kLanes texels from p on, as doubles (one conversion of the vector).
-[[gnu::always_inline]] inline Lanes widened(const float* p) {
+[[gnu::always_inline]] inline Lanes texels_from(const float* p) {
   Floats f;
   __builtin_memcpy(&f, p, sizeof f);
 #if FB76_LANE_WIDTH == 8
@@ -172,7 +172,7 @@ struct Block {
       Lanes tile[kLanes];
       for (int k = 0; k < kLanes; ++k) {
         const int r = v * kLanes + k;
-        tile[k] = widened(rows.first[r] + (b < rows.points[r] ? b : 0) + part * kLanes);
+        tile[k] = texels_from(rows.first[r] + (b < rows.points[r] ? b : 0) + part * kLanes);
       }
       transpose(tile);
       for (int j = 0; j < kLanes; ++j) out.at[part * kLanes + j][v] = tile[j];
@@ -209,12 +209,17 @@ void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
   for (int v = 0; v < kVectors; ++v)
     for (int k = 0; k < kLanes; ++k) {
       const int r = r0 + v * kLanes + k;
+      if (r >= in.rows) {  // no row: no points, and the texture's first texel read
+        g.centre[v][k] = g.end[v][k] = 0.5, g.x_dt[v][k] = g.y_dt[v][k] = 0;
+        walk.row[v][k] = reinterpret_cast<std::intptr_t>(in.texels), walk.i[v][k] = walk.column[v][k] = 0;
+        continue;
+      }
       const int j = in.j0 + r * in.stride;
       const int f = in.first[r] > in.i0 ? in.first[r] : in.i0;
       const int l = in.last[r] < in.i1 ? in.last[r] : in.i1;
       // The first lattice point at or after f (a division only on a coarser lattice).
       const int start = in.stride == 1 ? f : in.i0 + (f > in.i0 ? (f - in.i0 + in.stride - 1) / in.stride * in.stride : 0);
-      const bool has = r < in.rows && start <= l;
+      const bool has = start <= l;
       const int points = has ? (l - start) / in.stride + 1 : 0;
       g.steps = points > g.steps ? points : g.steps;
       g.centre[v][k] = start + 0.5, g.end[v][k] = has ? l + 1.5 : start + 0.5;

@@ -33,10 +33,12 @@ struct Accumulators {
 
 // One group's rows, lane by lane: the next point's column centre (exact: a whole number and a
 // half), the centre a column past the last point's, and the row's share of the points'
-// preimages. A lane without a row has no points (its end at its first centre).
+// preimages. A lane without a row has no points (its end at its first centre). Each vector
+// steps until its own longest row has ended: an accumulator takes only its own row's points, so
+// the vectors' order does not change the sums, and narrower builds step no more than they must.
 struct Group {
   Lanes centre[kVectors], end[kVectors], x_dt[kVectors], y_dt[kVectors];
-  int steps = 0;  // the most points of a row
+  int steps[kVectors]{};  // the most points of a row, a vector
 };
 
 // The kernel before its floor of zero: the pyramid's 1 - max(|x|, |y|), or the box's.
@@ -90,7 +92,7 @@ Ints loaded(const int* p) {
 // a row with points reaches past the texture's edges, or lies beyond them.
 bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
   const Ints lane = lane_numbers();
-  Ints most{}, outside{};
+  Ints outside{};
   for (int v = 0; v < kVectors; ++v) {
     const Ints r = (r0 + v * kLanes) + lane;
     Ints f = loaded(in.first + r0 + v * kLanes), l = loaded(in.last + r0 + v * kLanes);
@@ -100,7 +102,7 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
     const Ints points = has & (l - f + 1);
     const Ints j = in.j0 + r;
     outside |= has & ((f < 0) | (l >= in.width) | (j < 0) | (j >= in.height));
-    most = points > most ? points : most;
+    for (int k = 0; k < kLanes; ++k) g.steps[v] = points[k] > g.steps[v] ? points[k] : g.steps[v];
     const Ints offset = has & (j * in.width + f);
     for (int k = 0; k < kLanes; ++k)
       at.first[v * kLanes + k] = in.texels + offset[k], at.points[v * kLanes + k] = points[k];
@@ -109,10 +111,8 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
     const Lanes dt = widened(j) + 0.5 - in.ct;
     g.x_dt[v] = in.i01 * dt, g.y_dt[v] = in.i11 * dt;
   }
-  for (int k = 0; k < kLanes; ++k) {
+  for (int k = 0; k < kLanes; ++k)
     if (outside[k]) return false;
-    g.steps = most[k] > g.steps ? most[k] : g.steps;
-  }
   return true;
 }
 
@@ -156,38 +156,37 @@ bool in_place(const TextureRowsIn& in, int r0, Group& g, InPlace& at) {
 #endif
 }
 
-// Points b .. b + 7 of every row of a group: each row's in one load (a row past its end reads
+// Points b .. b + 7 of each row of vector v: each row's in one load (a row past its end reads
 // on, at most kRowReadPast texels; once a whole block is past it, again from its start), turned
-// into vectors of one point of each row, block[m][v].
+// into vectors of one point of each row, block[m].
 constexpr int kBlock = kTextureRowsGroup;
 static_assert(kBlock - 1 <= kRowReadPast);
 struct Block {
-  Lanes at[kBlock][kVectors];
+  Lanes at[kBlock];
 };
 
-[[gnu::always_inline]] inline Block block_of(const InPlace& rows, int b) {
+[[gnu::always_inline]] inline Block block_of(const InPlace& rows, int v, int b) {
   Block out;
-  for (int v = 0; v < kVectors; ++v)
-    for (int part = 0; part < kBlock / kLanes; ++part) {
-      Lanes tile[kLanes];
-      for (int k = 0; k < kLanes; ++k) {
-        const int r = v * kLanes + k;
-        tile[k] = texels_from(rows.first[r] + (b < rows.points[r] ? b : 0) + part * kLanes);
-      }
-      transpose(tile);
-      for (int j = 0; j < kLanes; ++j) out.at[part * kLanes + j][v] = tile[j];
+  for (int part = 0; part < kBlock / kLanes; ++part) {
+    Lanes tile[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const int r = v * kLanes + k;
+      tile[k] = texels_from(rows.first[r] + (b < rows.points[r] ? b : 0) + part * kLanes);
     }
+    transpose(tile);
+    for (int j = 0; j < kLanes; ++j) out.at[part * kLanes + j] = tile[j];
+  }
   return out;
 }
 
 template <bool Pyramid>
 void add_in_place(const TextureRowsIn& in, Group& g, const InPlace& rows, Accumulators& acc) {
-  for (int b = 0; b < g.steps; b += kBlock) {
-    const Block block = block_of(rows, b);
-    const int points = g.steps - b < kBlock ? g.steps - b : kBlock;
-    for (int m = 0; m < points; ++m)
-      for (int v = 0; v < kVectors; ++v) add_point<Pyramid>(in, g, v, block.at[m][v], acc);
-  }
+  for (int v = 0; v < kVectors; ++v)
+    for (int b = 0; b < g.steps[v]; b += kBlock) {
+      const Block block = block_of(rows, v, b);
+      const int points = g.steps[v] - b < kBlock ? g.steps[v] - b : kBlock;
+      for (int m = 0; m < points; ++m) add_point<Pyramid>(in, g, v, block.at[m], acc);
+    }
 }
 
 // ---- Other groups: a coarser lattice, or rows that reach past the texture's edges or lie
@@ -221,7 +220,7 @@ void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
       const int start = in.stride == 1 ? f : in.i0 + (f > in.i0 ? (f - in.i0 + in.stride - 1) / in.stride * in.stride : 0);
       const bool has = start <= l;
       const int points = has ? (l - start) / in.stride + 1 : 0;
-      g.steps = points > g.steps ? points : g.steps;
+      g.steps[v] = points > g.steps[v] ? points : g.steps[v];
       g.centre[v][k] = start + 0.5, g.end[v][k] = has ? l + 1.5 : start + 0.5;
       const double dt = has ? j + 0.5 - in.ct : 0.0;
       g.x_dt[v][k] = in.i01 * dt, g.y_dt[v][k] = in.i11 * dt;
@@ -251,8 +250,8 @@ void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
 template <bool Pyramid>
 void add_walked(const TextureRowsIn& in, Group& g, Walk& walk, Accumulators& acc) {
   const std::int64_t step = in.stride % in.width, width = in.width, last_column = in.width - 1;
-  for (int m = 0; m < g.steps; ++m)
-    for (int v = 0; v < kVectors; ++v) {
+  for (int v = 0; v < kVectors; ++v)
+    for (int m = 0; m < g.steps[v]; ++m) {
       const Lanes texels = texels_at(walk.row[v] + walk.column[v] * std::int64_t{sizeof(float)});
       add_point<Pyramid>(in, g, v, texels, acc);
       const Addresses on = g.centre[v] < g.end[v];

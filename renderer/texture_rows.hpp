@@ -5,8 +5,8 @@
 // accumulator r % 8, its points in order, each accumulator's rows in order. Every lane takes the
 // same IEEE operations whatever the width, and the accumulators are the same eight, so the sums
 // are bit for bit the same on every machine. Side by side, a row's ends cost no branch of their
-// own: its lane weighs nothing once the row has ended, and a group of eight steps until its
-// longest row has.
+// own: its lane weighs nothing once the row has ended, and each vector of a group (the whole
+// group at eight lanes) steps until its longest row has.
 //
 // Compiled three times from renderer/texture_rows.cpp, as renderer/newton_lanes.cpp is (see
 // there): two lanes for any x86-64, four with AVX2 (and no FMA), eight with AVX-512, each where

@@ -43,6 +43,17 @@ inline Lanes widened(Ints i) {
 #endif
 }
 
+// Exact floors and ceilings of numbers within an int: the truncation, corrected by one where it
+// went the wrong way.
+inline Ints floors(Lanes x) {
+  const Ints i = __builtin_convertvector(x, Ints);
+  return i + __builtin_convertvector(x < widened(i), Ints);  // -1 where x < trunc(x)
+}
+inline Ints ceilings(Lanes x) {
+  const Ints i = __builtin_convertvector(x, Ints);
+  return i - __builtin_convertvector(x > widened(i), Ints);
+}
+
 // All the lanes written to p[0 .. kLanes) at once (one unaligned store).
 inline void store(double* p, Lanes v) { __builtin_memcpy(p, &v, sizeof v); }
 

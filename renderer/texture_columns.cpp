@@ -14,17 +14,6 @@ static_assert(kColumnsGroup % kLanes == 0);
 
 Lanes clamp(Lanes v, double lo, double hi) { return select(v < lo, splat(lo), select(hi < v, splat(hi), v)); }
 
-// Exact floors and ceilings of numbers within an int: the truncation, corrected by one where it
-// went the wrong way.
-Ints floors(Lanes x) {
-  const Ints i = __builtin_convertvector(x, Ints);
-  return i + __builtin_convertvector(x < widened(i), Ints);  // -1 where x < trunc(x)
-}
-Ints ceilings(Lanes x) {
-  const Ints i = __builtin_convertvector(x, Ints);
-  return i - __builtin_convertvector(x > widened(i), Ints);
-}
-
 void store(int* p, Ints v) { __builtin_memcpy(p, &v, sizeof v); }
 
 void columns(const RowColumnsIn& in, int* first, int* last) {

@@ -13,6 +13,7 @@
 
 #include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
+#include "renderer/texel_wrap.hpp"
 
 namespace fb76 {
 namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
@@ -81,24 +82,6 @@ Lanes bilinear(const ReconstructionIn& in, Lanes s, Lanes t) {
   const auto [c00, c10, c01, c11] = squares(p, static_cast<std::size_t>(in.width));
   const Lanes ax = x - fx, ay = y - fy;
   return (1.0 - ay) * ((1.0 - ax) * c00 + ax * c10) + ay * ((1.0 - ax) * c01 + ax * c11);
-}
-
-// Row or column i of n, wrapped or clamped as Texture::row() and Texture::column() do (a
-// division only beyond the next repeat either side).
-int wrapped(int i, int n, bool clamp) {
-  if (i >= 0 && i < n) return i;
-  if (clamp) return i < 0 ? 0 : n - 1;
-  if (i >= -n && i < 0) return i + n;
-  if (i >= n && i < 2 * n) return i - n;
-  const int w = i % n;
-  return w < 0 ? w + n : w;
-}
-
-// Exact floors of numbers within an int: the truncation, corrected by one where it went the
-// wrong way.
-Ints floors(Lanes x) {
-  const Ints i = __builtin_convertvector(x, Ints);
-  return i + __builtin_convertvector(x < widened(i), Ints);  // -1 where x < trunc(x)
 }
 
 // The same where texels may wrap or be clamped (near the texture's edges): Texture::bilinear's

@@ -12,6 +12,7 @@
 
 #include "renderer/lane_builds.hpp"
 #include "renderer/lanes.hpp"
+#include "renderer/texel_wrap.hpp"
 
 namespace fb76 {
 namespace FB76_LANES_NAME(FB76_LANE_WIDTH) {
@@ -197,12 +198,6 @@ void add_in_place(const TextureRowsIn& in, Group& g, const InPlace& rows, Accumu
 struct Walk {
   Addresses row[kVectors], i[kVectors], column[kVectors];
 };
-
-int wrapped(int i, int n, bool clamp) {
-  if (clamp) return i < 0 ? 0 : i >= n ? n - 1 : i;
-  const int w = i % n;
-  return w < 0 ? w + n : w;
-}
 
 void walked(const TextureRowsIn& in, int r0, Group& g, Walk& walk) {
   for (int v = 0; v < kVectors; ++v)

@@ -21,6 +21,7 @@ add_library(fb76_renderer
   oiio_texture_filter.cpp
   orbit_pose.cpp
   patch_frames.cpp
+  piece_shape.cpp
   render_stats.cpp
   scene_reader.cpp
   scene_descent.cpp
@@ -45,15 +46,16 @@ target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm
   PRIVATE fb76_warnings tomlplusplus::tomlplusplus PkgConfig::FFTW3)
 
-# The SIMD lanes (renderer/net_projection.hpp, renderer/newton_lanes.hpp, renderer/texture_rows.hpp,
-# renderer/texture_columns.hpp, renderer/texture_reconstruction.hpp, renderer/patch_frames.hpp):
+# The SIMD lanes (renderer/net_projection.hpp, renderer/piece_shape.hpp, renderer/newton_lanes.hpp,
+# renderer/texture_rows.hpp, renderer/texture_columns.hpp, renderer/texture_reconstruction.hpp,
+# renderer/patch_frames.hpp):
 # two to a vector in the library itself, and on x86-64 four to a vector in a build of their own
 # with AVX2 (and no FMA, which would round differently), and Newton's and the texture rows' and
 # columns' eight to a vector in one with AVX-512 (whose own fused multiply-adds -ffp-contract=off
 # keeps out; GCC 12 splits some 512-bit work in halves unless told to prefer that width), which
 # the library chooses when the processor has them (renderer/lane_builds.hpp).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  add_library(fb76_lanes_4 OBJECT net_projection.cpp newton_lanes.cpp patch_frames.cpp texture_columns.cpp texture_reconstruction.cpp texture_rows.cpp)
+  add_library(fb76_lanes_4 OBJECT net_projection.cpp newton_lanes.cpp patch_frames.cpp piece_shape.cpp texture_columns.cpp texture_reconstruction.cpp texture_rows.cpp)
   target_compile_definitions(fb76_lanes_4 PRIVATE FB76_LANE_WIDTH=4)
   target_compile_options(fb76_lanes_4 PRIVATE -mavx2 -mno-fma)
   target_include_directories(fb76_lanes_4 PRIVATE ${PROJECT_SOURCE_DIR})

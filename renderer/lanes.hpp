@@ -2,9 +2,9 @@
 // Clang's vector extension, which becomes SSE2 operations on the baseline x86-64, AVX2 ones at
 // four lanes and AVX-512 ones at eight where the build enables them. Each lane is computed
 // exactly as a double alone would be (the same IEEE operations, one by one). Used by
-// renderer/net_projection.cpp, renderer/newton_lanes.cpp, renderer/texture_rows.cpp,
-// renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp and
-// renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp,
+// renderer/net_projection.cpp, renderer/piece_shape.cpp, renderer/newton_lanes.cpp,
+// renderer/texture_rows.cpp, renderer/texture_columns.cpp, renderer/texture_reconstruction.cpp
+// and renderer/patch_frames.cpp, whose builds include it at two widths (renderer/newton_lanes.cpp,
 // renderer/texture_rows.cpp and renderer/texture_columns.cpp at three).
 #pragma once
 

@@ -12,6 +12,7 @@
 #include "renderer/int_floor.hpp"
 #include "renderer/net_projection.hpp"
 #include "renderer/newton_lanes.hpp"
+#include "renderer/piece_shape.hpp"
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
@@ -147,8 +148,37 @@ constexpr FloatOps kChooseAxisOps = 2 * (12 * FloatOps{.add = 4}) + ops::compare
 // Both axes' variation of W (4 rows, a difference and a compare each) and their compare.
 constexpr FloatOps kChooseAxisByWOps = 2 * (4 * FloatOps{.add = 2}) + ops::compares(1);
 
-// Total length of the control polygon's rows along each axis (L1 norm, in pixels): which way
-// the piece is longer on screen, for choosing the axis to split.
+// The ranges of E and of W over a piece's control points, what std::min and std::max make of
+// them in turn: the range of depths the piece can reach, and how near the eye it comes.
+struct NetSpan {
+  Real e_min, e_max, w_min, w_max;
+};
+
+#ifndef FB76_ARITH
+// In double, the visit's measures of a piece in SIMD lanes (renderer/piece_shape.hpp), the same
+// numbers as the loops below but for a zero bound's sign, always +0 there, which no test shows.
+NetSpan span_of(const ScreenPatch& net) {
+  const NetRanges r = net_ranges(reinterpret_cast<const double*>(net.p.data()));
+  return {r.e_min, r.e_max, r.w_min, r.w_max};
+}
+
+// Which way the piece is longer on screen, for choosing the axis to split: the total length of
+// the control polygon's rows along each axis (L1 norm, in pixels).
+Axis longer_axis(const std::array<Vec2, 16>& s) {
+  const PolygonLengths l = polygon_lengths(reinterpret_cast<const double*>(s.data()));
+  return l.u >= l.v ? Axis::u : Axis::v;
+}
+#else
+// Elsewhere a point at a time.
+NetSpan span_of(const ScreenPatch& n) {
+  NetSpan r{n.p[0].z, n.p[0].z, n.p[0].w, n.p[0].w};
+  for (const Vec4 q : n.p) {
+    r.e_min = std::min(r.e_min, q.z), r.e_max = std::max(r.e_max, q.z);
+    r.w_min = std::min(r.w_min, q.w), r.w_max = std::max(r.w_max, q.w);
+  }
+  return r;
+}
+
 Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
   Real length = 0;
   const int along = axis == Axis::u ? 4 : 1, across = axis == Axis::u ? 1 : 4;
@@ -159,6 +189,11 @@ Real polygon_length(const std::array<Vec2, 16>& s, Axis axis) {
     }
   return length;
 }
+
+Axis longer_axis(const std::array<Vec2, 16>& s) {
+  return polygon_length(s, Axis::u) >= polygon_length(s, Axis::v) ? Axis::u : Axis::v;
+}
+#endif
 
 // Variation of W along each axis, to split a piece that reaches behind the eye where it matters.
 Real w_variation(const ScreenPatch& n, Axis axis) {
@@ -638,10 +673,11 @@ class Subdivider {
   // Returns true when it split the piece: its second half is then on top of the stack.
   bool visit(Piece& piece) {
     ++counts_.visits;
+    const NetSpan span = span_of(piece.net);
     // Too close to (or behind) the eye to project: cull by planes in homogeneous coordinates,
     // or split where W changes most.
     if (clip_.perspective) counts_.ops += kMinWOps;
-    if (clip_.perspective && min_w(piece.net) < clip_.near * Real(0.5)) {
+    if (clip_.perspective && span.w_min < clip_.near * Real(0.5)) {
       if (outside_view(piece.net, window_, clip_, counts_.ops)) {
         ++counts_.culled;
         return false;
@@ -661,7 +697,7 @@ class Subdivider {
       return false;
     }
     counts_.ops += kDepthRangeOps;
-    if (outside_depth(piece.net)) {
+    if (span.e_max < clip_.near || span.e_min > clip_.far) {
       ++counts_.culled;
       return false;
     }
@@ -677,15 +713,14 @@ class Subdivider {
     }
     if (scan_ && b.x_max - b.x_min < Real(kScanSize) && b.y_max - b.y_min < Real(kScanSize)) {
       counts_.ops += kScannableOps;
-      if (scannable(piece.net, screen, std::max(b.x_max - b.x_min, b.y_max - b.y_min))) {
+      if (scannable(span, screen, std::max(b.x_max - b.x_min, b.y_max - b.y_min))) {
         ++counts_.scanned;
         scan_centres(piece, centres, screen);
         return false;
       }
     }
     counts_.ops += kChooseAxisOps;
-    return split_in_place(piece, polygon_length(screen, Axis::u) >= polygon_length(screen, Axis::v)
-                                     ? Axis::u : Axis::v);
+    return split_in_place(piece, longer_axis(screen));
   }
 
   // The pixel centres of the window inside the screen box (none: the piece cannot cover one).
@@ -707,18 +742,6 @@ class Subdivider {
 
   bool misses_window(const ScreenBounds& b) const {
     return b.x_max < window_.x_begin || b.x_min > window_.x_end || b.y_max < window_.y_begin || b.y_min > window_.y_end;
-  }
-
-  bool outside_depth(const ScreenPatch& n) const {
-    Real lo = n.p[0].z, hi = n.p[0].z;
-    for (const Vec4 q : n.p) lo = std::min(lo, q.z), hi = std::max(hi, q.z);
-    return hi < clip_.near || lo > clip_.far;
-  }
-
-  static Real min_w(const ScreenPatch& n) {
-    Real w = n.p[0].w;
-    for (const Vec4 q : n.p) w = std::min(w, q.w);
-    return w;
   }
 
   bool split_in_place(Piece& piece, Axis axis) {
@@ -865,19 +888,29 @@ class Subdivider {
   // leaves under a pixel. Newton converges to the same point of the same surface (to
   // kConverged), and the pieces still tile the parameter square, so the coverage is that of the
   // leaves.
-  bool scannable(const ScreenPatch& net, const std::array<Vec2, 16>& s, Real extent) const {
-    if (clip_.perspective) {
-      Real lo = net.p[0].w, hi = lo;
-      for (const Vec4 q : net.p) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
-      if (!(hi - lo <= lo * kScanWSpread)) return false;
-    }
+  bool scannable(const NetSpan& span, const std::array<Vec2, 16>& s, Real extent) const {
+    if (clip_.perspective && !(span.w_max - span.w_min <= span.w_min * kScanWSpread)) return false;
+    return near_bilinear_without_folds(s, std::max(kScanFlat, extent * kScanFlatPerExtent));
+  }
+
+#ifndef FB76_ARITH
+  // In double, both measures at once in SIMD lanes (renderer/piece_shape.hpp), the same numbers
+  // as the loops below.
+  static bool near_bilinear_without_folds(const std::array<Vec2, 16>& s, Real flatness_bound) {
+    const ScanShape shape = scan_shape(reinterpret_cast<const double*>(s.data()));
+    return shape.flatness <= flatness_bound && shape.folds_nowhere;
+  }
+#else
+  // Elsewhere a point at a time: the farthest control point from the bilinear map of the
+  // corners (each coordinate's distance), then the fold test.
+  static bool near_bilinear_without_folds(const std::array<Vec2, 16>& s, Real flatness_bound) {
     Real flatness = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const Vec2 d = s[4 * i + j] - bilinear(s, Vec2(Real(i) / 3, Real(j) / 3));
         flatness = std::max(flatness, std::max(abs(d.x), abs(d.y)));
       }
-    return flatness <= std::max(kScanFlat, extent * kScanFlatPerExtent) && folds_nowhere(s);
+    return flatness <= flatness_bound && folds_nowhere(s);
   }
 
   // The control polygon's edges along u all lie within 45 degrees of the mean u direction U, in the
@@ -905,6 +938,7 @@ class Subdivider {
   static Vec2 bilinear(const std::array<Vec2, 16>& s, Vec2 st) {
     return (1 - st.x) * ((1 - st.y) * s[0] + st.y * s[3]) + st.x * ((1 - st.y) * s[12] + st.y * s[15]);
   }
+#endif
 
   // A centre's start where no neighbour gives one: the affine map that the bilinear map of the
   // corners has at the middle of the square (its point and derivatives there), inverted. Newton on

@@ -49,6 +49,7 @@ add_executable(fb76_tests
   renderer/hostile_geometry_test.cpp
   renderer/lighting_test.cpp
   renderer/net_projection_test.cpp
+  renderer/piece_shape_test.cpp
   renderer/newell_format_test.cpp
   renderer/newton_lanes_test.cpp
   renderer/texture_columns_test.cpp

@@ -364,7 +364,14 @@ void BandPatches::forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Wo
     return &ahead.forecast[static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(width) + x];
   };
   if (!work.fragments.published()) throw std::logic_error("BandPatches::forecast: a work's fragments were not published");
+  // The fragments were written past the cache by another thread: each is asked for kPrefetch
+  // fragments ahead of its use, else the loop waits for the memory at every one (2026-12-24:
+  // half of the forecast's time was that wait).
+  constexpr int kPrefetch = 32;
+  auto next = work.fragments.begin();
+  for (int k = 0; k < kPrefetch && next != work.fragments.end(); ++k) ++next;
   for (const Fragment& f : work.fragments) {
+    if (next != work.fragments.end()) __builtin_prefetch(&*next), ++next;
     const DepthWord depth = stores_->store.depth_of(f);
     std::uint16_t* h = held(f.x, f.y);
     std::uint32_t slot = Ahead::kNotShaded;

@@ -23,7 +23,13 @@ void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const*
   std::array<Vec2, kGroup> uv;
   for (int k = 0; k < kGroup; ++k) uv[k] = Vec2(fragments[k < n ? k : 0]->u, fragments[k < n ? k : 0]->v);
   const std::array<BezierPatch::Frame, kGroup> at = patch.world->frames(uv, tally.shading, n);
-  for (int k = 0; k < n; ++k) out[k] = shade_at(patch, *fragments[k], at[k], tally);
+  // Field by field: GCC 12 copies a Shaded through the stack in 16-byte moves, the first of which
+  // reads the 2-byte intensity just stored there, a load no store can forward (a stall that was
+  // half the grouped shading's own time, 2026-12-24).
+  for (int k = 0; k < n; ++k) {
+    const Shaded s = shade_at(patch, *fragments[k], at[k], tally);
+    out[k].intensity = s.intensity, out[k].normal = s.normal;
+  }
 }
 
 Shaded FragmentShader::shade_at(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,

@@ -827,13 +827,19 @@ class Subdivider {
   }
   void flush_leaves() {}
   void drop_leaves() {}
+  void emit_in_turn(const Fragment& f) { emit_(f); }
 #else
   // In double, kNewtonBatch starts at a time in SIMD lanes (renderer/newton_lanes.hpp), each lane
   // on a copy of its leaf's net; the centres are taken up in the order they came, so the
-  // fragments go out in the same order, before any other (flush_leaves).
+  // fragments go out in the same order (flush_leaves). A scanned piece's fragments made while
+  // leaves wait go out after them, in their turn (emit_in_turn), so the lanes are not flushed
+  // at every scanned piece: at the silhouettes, where leaves and scanned pieces alternate, a
+  // flush then held five starts on average, whose slowest one the others waited for
+  // (2026-12-24: 40 % of the lanes' steps were used on the plain teapot).
   void cover_centre(const Piece& piece, const LeafCentre& c) {
     NewtonLeavesIn& in = leaf_lanes_;
     if (in.n + c.starts > kNewtonBatch) flush_leaves();
+    later_before_[waiting_n_] = later_.size();
     for (int k = 0; k < c.starts; ++k) {
       const int e = in.n++;
       for (int i = 0; i < 16; ++i)
@@ -851,7 +857,9 @@ class Subdivider {
     newton_in_lanes(in, o);
     count_lanes<BernsteinNet>(o, counts_);
     int first = 0;
+    std::size_t later = 0;  // of later_, the next to go out
     for (int w = 0; w < waiting_n_; ++w) {
+      for (; later < later_before_[w]; ++later) emit_(later_[later]);
       take_up(waiting_[w], [&](int k, Answer& a) {
         Vec2 at;
         const Solve r = lane_end(o, first + k, at, a.st, counts_.ops);
@@ -860,11 +868,22 @@ class Subdivider {
       });
       first += waiting_[w].starts;
     }
-    in.n = 0, waiting_n_ = 0;
+    for (; later < later_.size(); ++later) emit_(later_[later]);
+    in.n = 0, waiting_n_ = 0, later_.clear();
   }
 
-  // The leaves waiting for the lanes, dropped unsolved (a trial visit's, parts()).
-  void drop_leaves() { leaf_lanes_.n = 0, waiting_n_ = 0; }
+  // The leaves waiting for the lanes, and the fragments after them, dropped (a trial visit's, parts()).
+  void drop_leaves() { leaf_lanes_.n = 0, waiting_n_ = 0, later_.clear(); }
+
+  // A scanned fragment: out now, or after the leaves that wait (at most kLaterRoom held).
+  void emit_in_turn(const Fragment& f) {
+    if (waiting_n_ == 0) {
+      emit_(f);
+      return;
+    }
+    later_.push_back(f);
+    if (later_.size() == kLaterRoom) flush_leaves();
+  }
 
   // The eye depth at st of lane e's net: the Bernstein sums of its third coordinate, in point_of's order.
   Real depth_in_lane(int e, Vec2 st) const {
@@ -879,6 +898,9 @@ class Subdivider {
                              .s = {}, .t = {}, .folds = {}};
   std::array<LeafCentre, kNewtonBatch> waiting_;
   int waiting_n_ = 0;
+  static constexpr std::size_t kLaterRoom = 256;
+  std::vector<Fragment> later_;  // scanned fragments made after waiting_[0], in order
+  std::array<std::size_t, kNewtonBatch> later_before_;  // of each waiting centre, the fragments of later_ before it
 #endif
 
   // The direct scan: a piece under kScanSize pixels across (`extent`, the larger side of its
@@ -1061,7 +1083,6 @@ class Subdivider {
     std::array<ScanAnswer, kNewtonBatch> answers;
     std::array<Above, kScanSize + 1> above;  // a piece under kScanSize pixels across has at most this many columns
     int n = 0;
-    flush_leaves();  // the leaves before this piece go out first
     const auto solve_batch = [&] {
       lanes.solve(batch.data(), n, answers.data(), counts_);
       for (int k = 0; k < n; ++k) {
@@ -1118,7 +1139,7 @@ class Subdivider {
       f.corner_xy[k] = c + kCornerOffsets[k];
       f.corner_uv[k] = abs(det) > 0 ? uv + offsets[k] : uv;
     }
-    emit_(f);
+    emit_in_turn(f);
   }
 
   static constexpr std::array<Vec2, 4> kCornerOffsets = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),

@@ -54,6 +54,19 @@ inline Ints ceilings(Lanes x) {
   return i - __builtin_convertvector(x > widened(i), Ints);
 }
 
+#if FB76_LANE_WIDTH == 4
+// Lanes 0 and 1 from p, 2 and 3 from q, in two 16-byte loads: numbers that 16-byte stores just
+// wrote (as glm's arithmetic on a Vec4 of doubles writes them) are then taken from the stores as
+// they wait to reach the cache, where a 32-byte load over two of them waits for both to arrive.
+inline Lanes halves(const double* p, const double* q) {
+  using Half = double __attribute__((vector_size(16)));
+  Half a, b;
+  __builtin_memcpy(&a, p, sizeof a);
+  __builtin_memcpy(&b, q, sizeof b);
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3);
+}
+#endif
+
 // All the lanes written to p[0 .. kLanes) at once (one unaligned store).
 inline void store(double* p, Lanes v) { __builtin_memcpy(p, &v, sizeof v); }
 

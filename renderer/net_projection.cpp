@@ -18,11 +18,10 @@ constexpr int kPoints = kLanes / 2;  // (x, y) pairs a vector
 // Points k .. k + kPoints - 1: their (X, Y) pairs, and each one's W twice.
 void load(const double* net, int k, Lanes& xy, Lanes& w) {
 #if FB76_LANE_WIDTH == 4
-  Lanes a, b;
-  __builtin_memcpy(&a, net + 4 * k, sizeof a);
-  __builtin_memcpy(&b, net + 4 * k + 4, sizeof b);
-  xy = __builtin_shufflevector(a, b, 0, 1, 4, 5);
-  w = __builtin_shufflevector(a, b, 3, 3, 7, 7);
+  // In 16-byte halves: the net was most often just written by a split (lanes.hpp).
+  xy = halves(net + 4 * k, net + 4 * k + 4);
+  const Lanes ew = halves(net + 4 * k + 2, net + 4 * k + 6);
+  w = __builtin_shufflevector(ew, ew, 1, 1, 3, 3);
 #else
   __builtin_memcpy(&xy, net + 4 * k, sizeof xy);
   w = splat(net[4 * k + 3]);

@@ -13,31 +13,45 @@ namespace {
 static_assert(kLanes == 2 || kLanes == 4);
 constexpr int kHalves = 4 / kLanes;  // vectors to a row of four points
 
-// --- The net's ranges: a vector holds E and W (two lanes), or all of X, Y, E, W (four). ---
+// --- The net's ranges: a vector holds E and W of one point (two lanes), or of two (four). ---
 
-constexpr int kRangeFirst = kLanes == 2 ? 2 : 0;  // the point's first coordinate a vector holds
+constexpr int kPoints = kLanes / 2;  // points a vector
 
-Lanes point_of(const double* net, int k) {
+// E and W of points k .. k + kPoints - 1, each 16 bytes read alone: the net was most often just
+// written by a split, in 16-byte stores (lanes.hpp).
+Lanes depths_of(const double* net, int k) {
+#if FB76_LANE_WIDTH == 4
+  return halves(net + 4 * k + 2, net + 4 * k + 6);
+#else
   Lanes v;
-  __builtin_memcpy(&v, net + 4 * k + kRangeFirst, sizeof v);
+  __builtin_memcpy(&v, net + 4 * k + 2, sizeof v);
   return v;
+#endif
 }
 
-// std::min and std::max of the points in turn, as four chains (points k, k + 4, ...) each started
-// at the first point and then joined: min(a, b) takes b only if b < a, so a point that is not a
-// number is passed over unless it is the first, which then is every chain's.
+// std::min and std::max of the points in turn, as chains (points k, k + 4 kPoints, ...) each
+// started at the first point and then joined: min(a, b) takes b only if b < a, so a point that is
+// not a number is passed over unless it is the first, which then is every chain's.
 NetRanges ranges(const double* net) {
-  const Lanes first = point_of(net, 0);
+  Lanes first;
+#if FB76_LANE_WIDTH == 4
+  first = halves(net + 2, net + 2);
+#else
+  first = depths_of(net, 0);
+#endif
   Lanes low[4] = {first, first, first, first}, high[4] = {first, first, first, first};
-  for (int k = 1; k < 16; ++k) {
-    const Lanes p = point_of(net, k);
+  for (int k = 0; k < 16 / kPoints; ++k) {
+    const Lanes p = depths_of(net, k * kPoints);
     low[k % 4] = min(low[k % 4], p), high[k % 4] = max(high[k % 4], p);
   }
-  const Lanes lo = min(min(low[0], low[1]), min(low[2], low[3]));
-  const Lanes hi = max(max(high[0], high[1]), max(high[2], high[3]));
-  constexpr int e = 2 - kRangeFirst, w = 3 - kRangeFirst;
+  Lanes lo = min(min(low[0], low[1]), min(low[2], low[3]));
+  Lanes hi = max(max(high[0], high[1]), max(high[2], high[3]));
+#if FB76_LANE_WIDTH == 4
+  // The odd points' lanes joined to the even points' (which hold the first point's).
+  lo = min(lo, __builtin_shufflevector(lo, lo, 2, 3, 2, 3)), hi = max(hi, __builtin_shufflevector(hi, hi, 2, 3, 2, 3));
+#endif
   // Adding +0 turns a zero bound into +0 and leaves any other number as it is.
-  return {lo[e] + 0.0, hi[e] + 0.0, lo[w] + 0.0, hi[w] + 0.0};
+  return {lo[0] + 0.0, hi[0] + 0.0, lo[1] + 0.0, hi[1] + 0.0};
 }
 
 // --- The screen points as rows and columns of the net, one point a lane. ---

@@ -767,7 +767,7 @@ class Subdivider {
     const bool folds = may_fold(screen);
     counts_.ops += kMayFoldOps;
     for (int y = y_first; y <= y_last; ++y)
-      for (int x = x_first; x <= x_last; ++x) cover_centre(piece, leaf_centre(piece, screen, x, y, folds));
+      for (int x = x_first; x <= x_last; ++x) cover_centre(piece, screen, x, y, folds);
   }
 
   static constexpr std::array<Vec2, kNewtonStarts> kStarts = {Vec2(0.5, 0.5), Vec2(0.2, 0.2), Vec2(0.8, 0.2),
@@ -781,11 +781,17 @@ class Subdivider {
     int starts;
   };
 
-  static LeafCentre leaf_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, bool folds) {
+  // Written field by field where it is kept: built elsewhere and copied, its copy's 16-byte loads
+  // read the pixel's two ints just stored, which no store forwards (2026-12-24: a stall that was
+  // a sixth of a visit's time in the pixel subdivision).
+  static void set_leaf_centre(LeafCentre& c, const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y,
+                              bool folds) {
     const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
-    return {Fragment{x, y, 0, 0, 0, {screen[0], screen[3], screen[12], screen[15]},
-                     {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)}},
-            piece.u0, piece.v0, piece.du, piece.dv, folds, folds ? kNewtonStarts : 1};
+    c.f.x = x, c.f.y = y, c.f.u = 0, c.f.v = 0, c.f.eye_depth = 0;
+    c.f.corner_xy = {screen[0], screen[3], screen[12], screen[15]};
+    c.f.corner_uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
+    c.u0 = piece.u0, c.v0 = piece.v0, c.du = piece.du, c.dv = piece.dv;
+    c.folds = folds, c.starts = folds ? kNewtonStarts : 1;
   }
 
   // Takes up a centre's answers, start by start: the nearest inside the depth range is emitted,
@@ -818,7 +824,9 @@ class Subdivider {
 
 #ifdef FB76_ARITH
   // In a mode's arithmetic, one start after another, now.
-  void cover_centre(const Piece& piece, const LeafCentre& c) {
+  void cover_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, bool folds) {
+    LeafCentre c;
+    set_leaf_centre(c, piece, screen, x, y, folds);
     BernsteinNet net(piece.net);
     const Vec2 centre(c.f.x + 0.5, c.f.y + 0.5);
     take_up(c, [&](int k, Answer& a) {
@@ -836,10 +844,12 @@ class Subdivider {
   // at every scanned piece: at the silhouettes, where leaves and scanned pieces alternate, a
   // flush then held five starts on average, whose slowest one the others waited for
   // (2026-12-24: 40 % of the lanes' steps were used on the plain teapot).
-  void cover_centre(const Piece& piece, const LeafCentre& c) {
+  void cover_centre(const Piece& piece, const std::array<Vec2, 16>& screen, int x, int y, bool folds) {
     NewtonLeavesIn& in = leaf_lanes_;
-    if (in.n + c.starts > kNewtonBatch) flush_leaves();
+    if (in.n + (folds ? kNewtonStarts : 1) > kNewtonBatch) flush_leaves();
     later_before_[waiting_n_] = later_.size();
+    LeafCentre& c = waiting_[waiting_n_++];
+    set_leaf_centre(c, piece, screen, x, y, folds);
     for (int k = 0; k < c.starts; ++k) {
       const int e = in.n++;
       for (int i = 0; i < 16; ++i)
@@ -847,7 +857,6 @@ class Subdivider {
       in.cx[e] = c.f.x + 0.5, in.cy[e] = c.f.y + 0.5, in.s[e] = kStarts[k].x, in.t[e] = kStarts[k].y;
       in.folds[e] = c.folds;
     }
-    waiting_[waiting_n_++] = c;
   }
 
   void flush_leaves() {

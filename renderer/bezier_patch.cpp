@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "renderer/patch_frames.hpp"
@@ -62,7 +63,14 @@ std::array<BezierPatch::Frame, 4> BezierPatch::frames(const std::array<Vec2, 4>&
   PatchFramesIn in;
   for (int k = 0; k < 16; ++k)
     for (int c = 0; c < 3; ++c) in.net[c][k] = p[k][c];
-  for (int k = 0; k < 4; ++k) in.u[k] = uv[k].x, in.v[k] = uv[k].y;
+  // Two points' parameters a 16-byte store, which the lanes' loads of 16 bytes take forwarded
+  // (renderer/patch_frames.cpp); a load over two 8-byte stores waits for them to reach the cache.
+  using Pair = double __attribute__((vector_size(16)));
+  for (int k = 0; k < 4; k += 2) {
+    const Pair u{uv[k].x, uv[k + 1].x}, v{uv[k].y, uv[k + 1].y};
+    std::memcpy(in.u + k, &u, sizeof u);
+    std::memcpy(in.v + k, &v, sizeof v);
+  }
   PatchFramesOut out;
   patch_frames(in, out);
   std::array<Frame, 4> f{};

@@ -31,9 +31,15 @@ Lanes length(const Vector& a) { return sqrt(a.x * a.x + a.y * a.y + a.z * a.z); 
 // Lanes [first, first + kLanes) of the four points: BezierPatch::evaluate along v, then along u
 // (a coordinate at a time), then frame()'s cross product, lengths and test.
 void frames_from(const PatchFramesIn& in, int first, PatchFramesOut& out) {
-  Lanes u, v;  // loaded whole (a store into each lane and a read of them all would stall)
+  // Loaded 16 bytes at a time, as BezierPatch::frames stores them (a store into each lane and a
+  // read of them all would stall, as would a 32-byte read of two 16-byte stores).
+  Lanes u, v;
+#if FB76_LANE_WIDTH == 4
+  u = halves(in.u + first, in.u + first + 2), v = halves(in.v + first, in.v + first + 2);
+#else
   __builtin_memcpy(&u, in.u + first, sizeof u);
   __builtin_memcpy(&v, in.v + first, sizeof v);
+#endif
   const Basis bu(u), bv(v);
   Lanes position[3], du[3], dv[3];
   for (int c = 0; c < 3; ++c) {

@@ -1,6 +1,6 @@
 // The lanes of renderer/piece_shape.hpp, built once a width (FB76_LANE_WIDTH: 2, or 4 with AVX2;
-// renderer/CMakeLists.txt). tests/renderer/piece_shape_test.cpp compares the widths with each
-// other and with the loops of one point at a time.
+// renderer/CMakeLists.txt). tests/renderer/piece_shape_test.cpp compares each width with the
+// loops of one point at a time.
 #include "renderer/piece_shape.hpp"
 
 #include "renderer/lane_builds.hpp"

@@ -156,7 +156,8 @@ struct NetSpan {
 
 #ifndef FB76_ARITH
 // In double, the visit's measures of a piece in SIMD lanes (renderer/piece_shape.hpp), the same
-// numbers as the loops below but for a zero bound's sign, always +0 there, which no test shows.
+// numbers as the loops below but for a zero bound's sign, always +0 there, which no comparison
+// of a range can tell.
 NetSpan span_of(const ScreenPatch& net) {
   const NetRanges r = net_ranges(reinterpret_cast<const double*>(net.p.data()));
   return {r.e_min, r.e_max, r.w_min, r.w_max};
@@ -890,6 +891,7 @@ class Subdivider {
       emit_(f);
       return;
     }
+    if (later_.capacity() == 0) later_.reserve(kLaterRoom);  // room for all at once
     later_.push_back(f);
     if (later_.size() == kLaterRoom) flush_leaves();
   }
@@ -1087,7 +1089,8 @@ class Subdivider {
     const AffineStart affine(screen);
     PowerNet net(piece.net);
     ScanLanes lanes(net);
-    // Solved kNewtonBatch centres at a time, then emitted in scan order.
+    // Solved kNewtonBatch centres at a time, then emitted in scan order (after the leaves still
+    // waiting for their lanes, emit_in_turn).
     std::array<ScanStart, kNewtonBatch> batch;
     std::array<ScanAnswer, kNewtonBatch> answers;
     std::array<Above, kScanSize + 1> above;  // a piece under kScanSize pixels across has at most this many columns

@@ -1,9 +1,9 @@
 // A visit's measures of a piece in lanes (renderer/piece_shape.hpp): at both widths each is the
-// loop's of one point at a time bit for bit (the loops below are renderer/subdivision.cpp's, in
-// double), on random nets from nearly affine to folded, and on the cases that a reduction in
-// another order would get wrong: points that are not numbers, first or later, zeros of both
-// signs, infinities, exact ties of the polygon's lengths, and each of the 24 edges of the fold
-// test failing alone.
+// loop's of one point at a time bit for bit (the loops below are those renderer/subdivision.cpp
+// keeps for the other arithmetics, written here in double), on random nets from nearly affine to
+// folded, and on the cases that a reduction in another order would get wrong: points that are
+// not numbers, first or later, zeros of both signs, infinities, exact ties of the polygon's
+// lengths, each of the 24 edges of the fold test failing alone, and edges exactly at its bound.
 #include "renderer/piece_shape.hpp"
 
 #include <gtest/gtest.h>
@@ -225,6 +225,24 @@ TEST(PieceShape, EachEdgeOfTheFoldTestCanFailItAlone) {
         s[2 * far + (along_u ? 1 : 0)] += 20;
         EXPECT_FALSE(expect_screen_as_one_by_one(s)) << i << " " << j << " " << along_u;
       }
+}
+
+// An edge exactly at 45 degrees from its mean direction, or of no length, fails the fold test
+// (which asks for more than 45 degrees' room), on a lane of either half of either width.
+TEST(PieceShape, AnEdgeAtTheFoldTestsBoundOrOfNoLengthFailsIt) {
+  for (int j = 1; j < 3; ++j)
+    for (const bool collapsed : {false, true}) {
+      double s[32];
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) s[2 * (4 * a + b)] = 10 * a, s[2 * (4 * a + b) + 1] = 10 * b;
+      const int moved = 4 + j;  // point (1, j): the end of the edge along u from (0, j)
+      if (collapsed) {
+        s[2 * moved] = s[2 * j];  // onto (0, j): that edge has no length
+      } else {
+        s[2 * moved + 1] += 10;  // that edge (10, 10): a = |b| in the frame of the mean directions
+      }
+      EXPECT_FALSE(expect_screen_as_one_by_one(s)) << j << " " << collapsed;
+    }
 }
 
 // A square net's two lengths are the same sums in the same order, a tie, at any size; so is a

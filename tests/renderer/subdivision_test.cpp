@@ -138,5 +138,29 @@ TEST(Subdivision, APatchThatCannotReachPixelSizeIsCappedAndCounted) {
   EXPECT_TRUE(o.fragments.empty());
 }
 
+// On a tie of the control polygon's lengths (a square net, the same sums in the same order) the
+// first split is along u: then the fragments of each half in u come out together, where a split
+// along v first would interleave them. With either end of the subdivision.
+TEST(Subdivision, AnExactTieOfTheLengthsSplitsAlongUFirst) {
+  ScreenPatch square;  // u along x, v along y, 64 pixels each way, no centre on u or v = 1/2
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) square.p[4 * i + j] = Vec4(100 + i * 64.0 / 3, 100 + j * 64.0 / 3, 1, 1);
+  const PixelWindow window{0, 512, 0, 512};
+  for (const SubdivisionEnd end : {SubdivisionEnd::pixel, SubdivisionEnd::scan}) {
+    SubdivisionCounts counts;
+    std::vector<Fragment> out;
+    subdivide(square, window, DepthClip{0, 2, false}, default_visits(window), counts,
+              [&](const Fragment& f) { out.push_back(f); }, end);
+    ASSERT_GE(out.size(), 64u * 64u);  // a centre on the edge two pieces share comes from both
+    int u_changes = 0, v_changes = 0;  // how often the half of u, of v, changes along the fragments
+    for (std::size_t k = 1; k < out.size(); ++k) {
+      u_changes += (out[k].u < 0.5) != (out[k - 1].u < 0.5);
+      v_changes += (out[k].v < 0.5) != (out[k - 1].v < 0.5);
+    }
+    EXPECT_EQ(u_changes, 1) << (end == SubdivisionEnd::scan ? "scan" : "pixel");
+    EXPECT_GT(v_changes, 1);
+  }
+}
+
 }  // namespace
 }  // namespace fb76

@@ -40,7 +40,8 @@ add_library(fb76_renderer
   texture_rows.cpp
   texture_sources.cpp
   toml_file.cpp
-  working_set.cpp)
+  working_set.cpp
+  world_frame.cpp)
 target_include_directories(fb76_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb76_renderer
   PUBLIC fb76_framebuffer glm::glm

@@ -28,6 +28,8 @@ class ScreenProjection {
   ScreenProjection(const Camera& camera, int width, int height);
 
   Vec4 apply(const Vec3& p) const { return screen_from_world_ * Vec4(p, 1); }
+  // The map apply() multiplies by: rows X, Y, E, W.
+  const Mat4& screen_from_world() const { return screen_from_world_; }
   // Eye-space distance along the view axis.
   Real eye_depth(const Vec3& p) const { return glm::dot(forward_, p - eye_); }
   // Unit vector from p towards the viewer.

@@ -13,16 +13,39 @@ FloatOps to_viewer_ops(const ScreenProjection& projection) {
   return projection.projection() == Projection::perspective ? FloatOps{.add = 3} + ops::kNormalize3 : FloatOps{};
 }
 
+bool FragmentShader::from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const {
+  return f.frame && world_frames_.at(*f.frame, out, tally.shading);
+}
+
 Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
-  return shade_at(patch, f, patch.world->frame(f.u, f.v, tally.shading), tally);
+  BezierPatch::Frame at;
+  if (!from_screen(f, at, tally)) {
+    ++tally.patch_evaluations;
+    at = patch.world->frame(f.u, f.v, tally.shading);
+  }
+  return shade_at(patch, f, at, tally);
 }
 
 void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,
                            RenderStats& tally, Shaded* out) const {
   if (n < 1 || n > kGroup) throw std::invalid_argument("FragmentShader::shade: 1 to 4 fragments a group");
-  std::array<Vec2, kGroup> uv;
-  for (int k = 0; k < kGroup; ++k) uv[k] = Vec2(fragments[k < n ? k : 0]->u, fragments[k < n ? k : 0]->v);
-  const std::array<BezierPatch::Frame, kGroup> at = patch.world->frames(uv, tally.shading, n);
+  // The frames the fragments bring from the screen; the others' evaluated together.
+  std::array<BezierPatch::Frame, kGroup> at;
+  std::array<int, kGroup> evaluated;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    if (!from_screen(*fragments[k], at[k], tally)) evaluated[m++] = k;
+  }
+  if (m > 0) {
+    std::array<Vec2, kGroup> uv;
+    for (int i = 0; i < kGroup; ++i) {
+      const Fragment& f = *fragments[evaluated[i < m ? i : 0]];
+      uv[i] = Vec2(f.u, f.v);
+    }
+    const std::array<BezierPatch::Frame, kGroup> frames = patch.world->frames(uv, tally.shading, m);
+    for (int i = 0; i < m; ++i) at[evaluated[i]] = frames[i];
+    tally.patch_evaluations += m;
+  }
   // Field by field: GCC 12 copies a Shaded through the stack in 16-byte moves, the first of which
   // reads the 2-byte intensity just stored there, a load no store can forward (a stall that was
   // half the grouped shading's own time, 2026-12-24).
@@ -46,7 +69,6 @@ Shaded FragmentShader::shade_at(const ScreenPatchEntry& patch, const Fragment& f
 // vector, pattern, environment.
 SurfaceSample FragmentShader::surface_sample(const ScreenPatchEntry& patch, const Fragment& f,
                                              const BezierPatch::Frame& at, RenderStats& tally) const {
-  ++tally.patch_evaluations;
   SurfaceSample s;
   s.v = scene_.projection.to_viewer(at.position);
   s.n = towards(normal_in(scene_.scene.arith, *patch.world, f.u, f.v, at.normal), s.v);

@@ -12,6 +12,7 @@
 #include "renderer/screen_scene.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/subdivision.hpp"
+#include "renderer/world_frame.hpp"
 
 namespace fb76 {
 
@@ -36,7 +37,7 @@ struct Shaded {
 
 class FragmentShader {
  public:
-  explicit FragmentShader(const ScreenScene& scene) : scene_(scene) {}
+  explicit FragmentShader(const ScreenScene& scene) : scene_(scene), world_frames_(scene.projection) {}
 
   // Counts into `tally` the fields add_shading() moves.
   Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
@@ -47,6 +48,9 @@ class FragmentShader {
              Shaded* out) const;
 
  private:
+  // The surface's point and normal at the fragment's centre from its frame on screen, where it
+  // has one that is not degenerate (false: the patch is to be evaluated there).
+  bool from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const;
   Shaded shade_at(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
                   RenderStats& tally) const;
   SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
@@ -55,6 +59,7 @@ class FragmentShader {
                  const Vec3& n, const Vec3& v, RenderStats& stats) const;
 
   const ScreenScene& scene_;
+  WorldFrames world_frames_;
 };
 
 // What FragmentShader::shade counts, from one stats into another.

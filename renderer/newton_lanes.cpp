@@ -33,6 +33,11 @@ struct LanePoint {
 
 constexpr int kX = 0, kY = 1, kE = 2, kW = 3;
 
+// The eye depth E at a point a lane, and its derivatives along s and t.
+struct LaneDepth {
+  Lanes e, e_s, e_t;
+};
+
 // PowerNet's sums (Horner's rule, t then s) at a point a lane.
 class Net {
  public:
@@ -42,11 +47,13 @@ class Net {
     for (int i = 0; i < 4; ++i) rows_[i] = {cubic(i, kX, t), cubic(i, kY, t), cubic(i, kW, t)};
     return {along_s(&LanePoint::x), along_s(&LanePoint::y), along_s(&LanePoint::w)};
   }
-  // The eye depth at (s, t): point()'s sums for E (PowerNet::point's third coordinate).
-  Lanes depth(Lanes s, Lanes t) const {
-    Lanes rows[4];
-    for (int i = 0; i < 4; ++i) rows[i] = cubic(i, kE, t);
-    return ((rows[3] * s + rows[2]) * s + rows[1]) * s + rows[0];
+  // At the last point, the eye depth E by point()'s sums (PowerNet::point's third coordinate),
+  // and its derivatives along s and t by derivatives()'s.
+  LaneDepth depth() const {
+    Lanes rows[4], d[4];
+    for (int i = 0; i < 4; ++i) rows[i] = cubic(i, kE, t_), d[i] = slope_t(i, kE);
+    return {((rows[3] * s_ + rows[2]) * s_ + rows[1]) * s_ + rows[0], (rows[3] * (3.0 * s_) + rows[2] * 2.0) * s_ + rows[1],
+            ((d[3] * s_ + d[2]) * s_ + d[1]) * s_ + d[0]};
   }
   // At the last point: the derivatives along s, then along t.
   void derivatives(LanePoint& qs, LanePoint& qt) const {
@@ -150,7 +157,7 @@ class LaneGroup {
     count(residuals_, active_);
     const Lanes iw = 1.0 / p.w;
     const Lanes sx = p.x * iw, sy = p.y * iw;
-    last_iw_ = iw, last_sx_ = sx, last_sy_ = sy, evaluated_ = true;
+    last_x_ = p.x, last_y_ = p.y, last_iw_ = iw, last_sx_ = sx, last_sy_ = sy, evaluated_ = true;
     const Lanes fx = sx - cx_, fy = sy - cy_;
     residual_ = select(active_, max(abs(fx), abs(fy)), residual_);
     active_ &= ~(residual_ < in_->converged);
@@ -177,14 +184,16 @@ class LaneGroup {
   }
 
   void write(NewtonLanesOut& out) {
-    // A scanned piece's eye depths and footprints: E and the derivatives where each lane
-    // stopped (the net's last point, every lane's); and the start each solution gives the
-    // centre below.
+    // A scanned piece's eye depths, footprints and surface frames: E, X and Y and their
+    // derivatives where each lane stopped (the net's last point, every lane's); and the start
+    // each solution gives the centre below.
     Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{}, down_s{}, down_t{}, depth{};
+    LanePoint qs{}, qt{};
+    LaneDepth e{};
     if constexpr (std::is_same_v<In, NewtonLanesIn>) {
-      depth = net_.depth(at_s_, at_t_);
       if (evaluated_) {
-        LanePoint qs, qt;
+        e = net_.depth();
+        depth = e.e;
         net_.derivatives(qs, qt);
         at_ds_x = (qs.x - last_sx_ * qs.w) * last_iw_, at_ds_y = (qs.y - last_sy_ * qs.w) * last_iw_;
         at_dt_x = (qt.x - last_sx_ * qt.w) * last_iw_, at_dt_y = (qt.y - last_sy_ * qt.w) * last_iw_;
@@ -206,6 +215,9 @@ class LaneGroup {
     store(out.at_ds_x + c, at_ds_x), store(out.at_ds_y + c, at_ds_y);
     store(out.at_dt_x + c, at_dt_x), store(out.at_dt_y + c, at_dt_y);
     store(out.down_s + c, down_s), store(out.down_t + c, down_t), store(out.depth + c, depth);
+    store(out.x + c, last_x_), store(out.y + c, last_y_);
+    store(out.x_s + c, qs.x), store(out.y_s + c, qs.y), store(out.e_s + c, e.e_s);
+    store(out.x_t + c, qt.x), store(out.y_t + c, qt.y), store(out.e_t + c, e.e_t);
   }
 
  private:
@@ -216,7 +228,7 @@ class LaneGroup {
   Lanes ds_x_ = splat(1), ds_y_ = splat(0), dt_x_ = splat(0), dt_y_ = splat(1);
   Mask active_{}, may_fold_{}, failed_{}, outside_{};
   Mask points_{}, residuals_{}, derivations_{}, updates_{}, near_tests_{};
-  Lanes last_iw_ = splat(1), last_sx_ = splat(0), last_sy_ = splat(0);  // at the last point
+  Lanes last_x_{}, last_y_{}, last_iw_ = splat(1), last_sx_ = splat(0), last_sy_ = splat(0);  // at the last point
   bool evaluated_ = false;
 };
 

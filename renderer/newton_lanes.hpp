@@ -64,6 +64,13 @@ struct NewtonLanesOut {
   double down_s[kNewtonBatch], down_t[kNewtonBatch];
   // ... and the eye depth (E) where each stopped (0 for the leaves).
   double depth[kNewtonBatch];
+  // ... and there the net's X and Y (with E, its homogeneous point) and the derivatives of X, Y
+  // and E along s and along t: the surface's point and tangents on screen, which the shading
+  // maps back to the world (renderer/world_frame.hpp) rather than evaluating the patch again
+  // (the leaves: X and Y, the derivatives 0).
+  double x[kNewtonBatch], y[kNewtonBatch];
+  double x_s[kNewtonBatch], y_s[kNewtonBatch], e_s[kNewtonBatch];
+  double x_t[kNewtonBatch], y_t[kNewtonBatch], e_t[kNewtonBatch];
   // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
   // derived, updates made, second square tests.
   std::uint64_t points, residuals, derivations, updates, near_tests;

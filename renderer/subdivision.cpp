@@ -470,6 +470,9 @@ struct ScanAnswer {
   Answer answer;
   ScreenJacobian jacobian;
   Vec2 down;  // the step in (s, t) for a pixel down on screen, about the solution; (0, 0) if unknown
+#ifndef FB76_ARITH
+  std::optional<ScreenFrame> frame;  // where the lanes solved it
+#endif
 };
 
 // J^-1 (0, 1) for the screen derivatives J = (ds dt), or (0, 0).
@@ -530,6 +533,8 @@ class ScanLanes {
       a.answer.eye_depth = o.depth[k];  // E of the net at `at`, by point()'s sums
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
       a.down = Vec2(o.down_s[k], o.down_t[k]);
+      a.frame = ScreenFrame{Vec3(o.x[k], o.y[k], o.depth[k]), Vec3(o.x_s[k], o.y_s[k], o.e_s[k]),
+                            Vec3(o.x_t[k], o.y_t[k], o.e_t[k])};
     }
   }
 
@@ -1133,18 +1138,24 @@ class Subdivider {
       ++counts_.clipped;
       return;
     }
-    emit_scanned(piece, a.answer, centre.x, centre.y, a.jacobian);
+    emit_scanned(piece, a, centre.x, centre.y);
   }
 
   // A scanned fragment's corners are those of its own pixel, at the parameters the surface's
   // derivatives there give them: the texture filter's affine map is then the pixel's.
-  void emit_scanned(const Piece& piece, const Answer& a, int x, int y, const ScreenJacobian& j) {
+  void emit_scanned(const Piece& piece, const ScanAnswer& scanned, int x, int y) {
+    const Answer& a = scanned.answer;
+    const ScreenJacobian& j = scanned.jacobian;
     counts_.ops += PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
     const Vec2 ju = per_parameter(j.ds, piece.du), jv = per_parameter(j.dt, piece.dv);  // screen per unit of u, of v
     const Real det = ju.x * jv.y - ju.y * jv.x;
     const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);
     const Vec2 c(x + 0.5, y + 0.5);
+#ifndef FB76_ARITH
+    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}, scanned.frame};
+#else
     Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
+#endif
     // With no area on screen every corner is the centre (a degenerate footprint).
     const std::array<Vec2, 4> offsets = abs(det) > 0 ? corner_offsets(ju, jv, det) : std::array<Vec2, 4>{};
     for (std::size_t k = 0; k < 4; ++k) {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "renderer/float_ops.hpp"
@@ -39,6 +40,15 @@ struct DepthClip {
   bool perspective;  // W = E; otherwise W = 1
 };
 
+// A surface point as a scanned piece's Newton leaves it: the net's homogeneous (X, Y, E) at the
+// solution, and their derivatives along the piece's parameters s and t (along u and v, each
+// scaled by the piece's size, which no direction sees). The projection maps them back to the
+// world's point and normal (renderer/world_frame.hpp), so the shading need not evaluate the
+// patch at the point again.
+struct ScreenFrame {
+  Vec3 point, along_s, along_t;
+};
+
 struct Fragment {
   int x, y;        // the pixel whose centre is covered
   Real u, v;       // the patch parameters of the surface point seen at that centre
@@ -48,6 +58,9 @@ struct Fragment {
   // from them (Blinn & Newell 1976).
   std::array<Vec2, 4> corner_xy;
   std::array<Vec2, 4> corner_uv;
+  // Of a scanned piece's centre in double precision, the point on screen; else none (the shading
+  // evaluates the patch).
+  std::optional<ScreenFrame> frame;
 };
 
 struct SubdivisionCounts {

@@ -67,6 +67,7 @@ add_executable(fb76_tests
   renderer/texture_sources_test.cpp
   renderer/textured_teapot_test.cpp
   renderer/toml_file_test.cpp
+  renderer/world_frame_test.cpp
   # The fuzz targets' findings, replayed through the targets themselves (docs/robustness.md).
   fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_files.cpp

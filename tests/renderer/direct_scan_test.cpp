@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <tuple>
@@ -13,6 +14,7 @@
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 #include "renderer/subdivision.hpp"
+#include "renderer/world_frame.hpp"
 #include "support/scenes.hpp"
 
 namespace fb76 {
@@ -150,6 +152,50 @@ TEST(DirectScan, CoversTheSameCentresAsThePixelSubdivisionOnRandomPatches) {
   EXPECT_GT(covered, 500000u);
   EXPECT_GT(scanned_counts.scanned, 10000u);  // most of it scanned
   EXPECT_GT(scanned_counts.leaves, 100u);     // and some of it at folds or silhouettes
+}
+
+// A scanned centre brings the surface's point and tangents on screen from its Newton, and they
+// give the world patch's frame at its (u, v) to rounding; the subdivision to pixels brings none
+// (the 1976 program evaluated the patch at each fragment). Measured (2026-12-24), the plain
+// teapot: the position 3.2e-15 of the teapot's size, the normal 2.5e-11 degrees at most (the
+// piece's net is the patch's split many times over); the bounds are about ten times those.
+TEST(DirectScan, ScannedCentresBringTheSurfacesFrameFromTheScreen) {
+  const Scene scene = read_scene(fixture("scenes/teapot.toml"));
+  const ScreenScene screen(scene, 512, 512);
+  const WorldFrames frames(screen.projection);
+  const PixelWindow window{0, 512, 0, 512};
+  for (const SubdivisionEnd end : {SubdivisionEnd::scan, SubdivisionEnd::pixel}) {
+    SCOPED_TRACE(subdivision_end_name(end));
+    int framed = 0, unframed = 0, refused = 0;
+    double position = 0, normal = 0;
+    SubdivisionCounts counts;
+    for (const ScreenPatchEntry& patch : screen.patches)
+      subdivide(patch.screen, window, screen.clip(), default_visits(window), counts,
+                [&](const Fragment& f) {
+                  if (!f.frame) return void(++unframed);
+                  ++framed;
+                  FloatOps tally;
+                  BezierPatch::Frame got;
+                  if (!frames.at(*f.frame, got, tally)) return void(++refused);
+                  const BezierPatch::Frame want = patch.world->frame(f.u, f.v);
+                  position = std::max(position, glm::length(got.position - want.position) / 3.0);
+                  normal = std::max(normal, std::atan2(glm::length(glm::cross(got.normal, want.normal)),
+                                                       glm::dot(got.normal, want.normal)) * 180 / std::acos(-1.0));
+                },
+                end);
+    if (end == SubdivisionEnd::pixel) {
+      EXPECT_EQ(framed, 0);
+      EXPECT_GT(unframed, 50000);
+      continue;
+    }
+    std::printf("scanned: %d framed, %d not; position %.2g of the size, normal %.2g degrees\n", framed, unframed,
+                position, normal);
+    EXPECT_GT(framed, 50000);
+    EXPECT_LT(unframed, framed / 20);  // the leaves' centres, at folds and silhouettes
+    EXPECT_EQ(refused, 0);
+    EXPECT_LT(position, 3e-14);
+    EXPECT_LT(normal, 2.5e-10);
+  }
 }
 
 // Through the memory, the plain teapot's words are the same either way: the depth test sees the

@@ -90,7 +90,9 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
   for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
                            &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
                            &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,
-                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t, &NewtonLanesOut::depth})
+                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t, &NewtonLanesOut::depth, &NewtonLanesOut::x,
+                           &NewtonLanesOut::y, &NewtonLanesOut::x_s, &NewtonLanesOut::y_s, &NewtonLanesOut::e_s,
+                           &NewtonLanesOut::x_t, &NewtonLanesOut::y_t, &NewtonLanesOut::e_t})
     EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
 }
 
@@ -134,6 +136,26 @@ void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut&
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) q += in.a[4 * i + j][2] * std::pow(o.s[k], i) * std::pow(o.t[k], j);
   EXPECT_NEAR(o.depth[k], q, 1e-12 * (1 + std::abs(q)));
+  // Its homogeneous point and tangents: the net's X and Y there, and the slopes of X, Y and E by
+  // central differences, whose rounding is about 10^-16 of the value over the step: a few 10^-8
+  // for an X of 4000.
+  const auto sum = [&in](int c, double s, double t) {
+    double v = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) v += in.a[4 * i + j][c] * std::pow(s, i) * std::pow(t, j);
+    return v;
+  };
+  EXPECT_NEAR(o.x[k], sum(0, o.s[k], o.t[k]), 1e-12 * (1 + std::abs(o.x[k])));
+  EXPECT_NEAR(o.y[k], sum(1, o.s[k], o.t[k]), 1e-12 * (1 + std::abs(o.y[k])));
+  const double* along_s[3] = {o.x_s, o.y_s, o.e_s};
+  const double* along_t[3] = {o.x_t, o.y_t, o.e_t};
+  for (int c = 0; c < 3; ++c) {
+    const double ds = (sum(c, o.s[k] + h, o.t[k]) - sum(c, o.s[k] - h, o.t[k])) / (2 * h);
+    const double dt = (sum(c, o.s[k], o.t[k] + h) - sum(c, o.s[k], o.t[k] - h)) / (2 * h);
+    const double rounding = 1e-15 * (1 + std::abs(sum(c, o.s[k], o.t[k]))) / h;
+    EXPECT_NEAR(along_s[c][k], ds, rounding) << "coordinate " << c;
+    EXPECT_NEAR(along_t[c][k], dt, rounding) << "coordinate " << c;
+  }
   // The start it gives the centre below: the last step's derivatives take it a pixel down.
   if (o.derivations > 0 && (o.down_s[k] != 0 || o.down_t[k] != 0)) {
     EXPECT_NEAR(o.ds_x[k] * o.down_s[k] + o.dt_x[k] * o.down_t[k], 0, 1e-12);
@@ -146,6 +168,8 @@ void expect_footprint_derivatives(const NewtonLeavesIn&, const NewtonLanesOut& o
   EXPECT_EQ(o.down_s[k], 0.0);
   EXPECT_EQ(o.down_t[k], 0.0);
   EXPECT_EQ(o.depth[k], 0.0);
+  EXPECT_EQ(o.x_s[k], 0.0);
+  EXPECT_EQ(o.e_t[k], 0.0);
 }
 
 NewtonLanesIn pieces(std::mt19937& rng, int n) {

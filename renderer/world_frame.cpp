@@ -1,0 +1,32 @@
+#include "renderer/world_frame.hpp"
+
+namespace fb76 {
+
+WorldFrames::WorldFrames(const ScreenProjection& projection) {
+  const Mat4& m = projection.screen_from_world();  // column-major: m[column][row]
+  glm::mat<3, 3, Real> xye;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) xye[c][r] = m[c][r];
+  world_from_screen_ = glm::inverse(xye);
+  offset_ = Vec3(m[3][0], m[3][1], m[3][2]);
+}
+
+bool WorldFrames::at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& tally) const {
+  tally += kOps;
+  // A tangent short against the point itself is mostly rounding: the net's numbers are of the
+  // point's size, and along a collapsed edge (the knob's apex, the bottom's centre) a slope of
+  // zero comes out of its sums as their rounding. frame() would step towards the patch's centre.
+  const Real floor = kTangentFloor * kTangentFloor * glm::dot(f.point, f.point);
+  if (!(glm::dot(f.along_s, f.along_s) > floor && glm::dot(f.along_t, f.along_t) > floor)) return false;
+  const Vec3 du = world_from_screen_ * f.along_s, dv = world_from_screen_ * f.along_t;
+  // BezierPatch::frame's normal and its test of a degenerate point.
+  const Vec3 n = glm::cross(dv, du);
+  const Real len = glm::length(n);
+  const Real scale = glm::length(du) * glm::length(dv);
+  if (!(len > 1e-12 * scale && len > 0)) return false;
+  out.position = world_from_screen_ * (f.point - offset_);
+  out.normal = n / len;
+  return true;
+}
+
+}  // namespace fb76

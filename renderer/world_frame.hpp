@@ -1,0 +1,45 @@
+// The world's point and unit normal of a surface point known on screen (a scanned centre's
+// ScreenFrame, renderer/subdivision.hpp), without evaluating the patch there again.
+//
+// The projection's rows X, Y and E are an invertible affine map of the world point in either
+// projection: (X, Y, E) = M p + a (E is the eye depth; perspective divides by W = E, the
+// orthographic projection by W = 1, neither of which this needs). So p = M^-1 ((X, Y, E) - a),
+// and the tangents along the piece's parameters map by M^-1 alone: they are dP/du and dP/dv,
+// each scaled by the piece's size. The normal is then BezierPatch::frame's, dP/dv x dP/du
+// normalized, and it is refused where frame() would find the point degenerate (a collapsed edge,
+// where frame() steps towards the patch's centre) or where a tangent is so short that rounding
+// could have made it: the shading then evaluates the patch.
+//
+// The numbers are the patch's own to rounding, not bit for bit: the piece's net is the patch's
+// projected net split to the piece, and its sums run in another order.
+#pragma once
+
+#include "renderer/bezier_patch.hpp"
+#include "renderer/camera.hpp"
+#include "renderer/float_ops.hpp"
+#include "renderer/real.hpp"
+#include "renderer/subdivision.hpp"
+
+namespace fb76 {
+
+class WorldFrames {
+ public:
+  explicit WorldFrames(const ScreenProjection& projection);
+
+  // Tangents shorter than this much of the point's length (in screen numbers) are refused: a
+  // scanned piece's are about 10^-3 of it, rounding leaves about 10^-15.
+  static constexpr Real kTangentFloor = 1e-6;
+  // The tangents' test (three squared lengths, the floor, two compares); the point and two
+  // tangents each a 3 x 3 product, the point's offset first; then frame()'s.
+  static constexpr FloatOps kOps = FloatOps{.add = 6, .mul = 11} + ops::compares(2) + FloatOps{.add = 3} +
+                                   3 * FloatOps{.add = 6, .mul = 9} + BezierPatch::kFrameOps;
+  // Into `out`, unless the point is degenerate (false: `out` is left as it was). Counts kOps
+  // into `tally`.
+  bool at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& tally) const;
+
+ private:
+  glm::mat<3, 3, Real> world_from_screen_;  // M^-1
+  Vec3 offset_;                             // a
+};
+
+}  // namespace fb76

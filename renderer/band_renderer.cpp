@@ -398,6 +398,17 @@ std::size_t BandPatches::begin_shading(Ahead& ahead) const {
 void BandPatches::shade_chunk(Ahead& ahead, std::size_t chunk) const {
   const FragmentShader& shader = stores_->store.shader();
   const std::size_t end = std::min(ahead.to_shade.size(), (chunk + 1) * Ahead::kChunk);
+  // The fragments were written past the cache by another thread (renderer/fragment_list.hpp):
+  // every line of each is asked for kPrefetch slots ahead of its shading, else the shading waits
+  // for the memory at each, as the forecast did.
+  constexpr std::size_t kPrefetch = 8;
+  const auto ask = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < std::min(to, end); ++k) {
+      const char* f = reinterpret_cast<const char*>(ahead.to_shade[k].fragment);
+      for (std::size_t b = 0; b < sizeof(Fragment); b += 64) __builtin_prefetch(f + b);
+    }
+  };
+  ask(chunk * Ahead::kChunk, chunk * Ahead::kChunk + kPrefetch);
   // Up to four slots at a time of one patch, whose centres' frames are evaluated together.
   for (std::size_t slot = chunk * Ahead::kChunk; slot < end;) {
     const ScreenPatchEntry* patch = ahead.to_shade[slot].patch;
@@ -406,6 +417,7 @@ void BandPatches::shade_chunk(Ahead& ahead, std::size_t chunk) const {
     while (n < FragmentShader::kGroup && slot + static_cast<std::size_t>(n) < end &&
            ahead.to_shade[slot + static_cast<std::size_t>(n)].patch == patch)
       group[n] = ahead.to_shade[slot + static_cast<std::size_t>(n)].fragment, ++n;
+    ask(slot + kPrefetch, slot + kPrefetch + static_cast<std::size_t>(n));
     shader.shade(*patch, group, n, ahead.counted[chunk], &ahead.shaded[slot]);
     slot += static_cast<std::size_t>(n);
   }

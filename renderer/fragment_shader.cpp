@@ -14,7 +14,8 @@ FloatOps to_viewer_ops(const ScreenProjection& projection) {
 }
 
 bool FragmentShader::from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const {
-  return f.frame && world_frames_.at(*f.frame, out, tally.shading);
+  const ScreenFrame* on_screen = f.frame();
+  return on_screen && world_frames_.at(*on_screen, out, tally.shading);
 }
 
 Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
@@ -73,17 +74,21 @@ SurfaceSample FragmentShader::surface_sample(const ScreenPatchEntry& patch, cons
   s.v = scene_.projection.to_viewer(at.position);
   s.n = towards(normal_in(scene_.scene.arith, *patch.world, f.u, f.v, at.normal), s.v);
   tally.shading += to_viewer_ops(scene_.projection) + kTowardsOps;
-  if (const SurfaceTexture* texture = patch.object->texture.get())
-    s.pattern = texture->sample(
-        footprint_from_corners(Vec2(f.u, f.v), f.corner_xy, f.corner_uv, tally.texture.ops), tally.texture);
-  if (patch.object->reflectivity > 0 && scene_.scene.environment)
-    s.reflected = reflected(*scene_.scene.environment, patch, f, at.position, s.n, s.v, tally);
+  const SurfaceTexture* texture = patch.object->texture.get();
+  const bool reflects = patch.object->reflectivity > 0 && scene_.scene.environment;
+  if (!texture && !reflects) return s;
+  const std::array<Vec2, 4> corner_xy = f.corner_xy();
+  if (texture)
+    s.pattern = texture->sample(footprint_from_corners(Vec2(f.u, f.v), corner_xy, f.corner_uv, tally.texture.ops),
+                                tally.texture);
+  if (reflects) s.reflected = reflected(*scene_.scene.environment, patch, f, corner_xy, at.position, s.n, s.v, tally);
   return s;
 }
 
 // The environment seen in the mirror direction at the centre and at the fragment's corners.
 Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f,
-                               const Vec3& p, const Vec3& n, const Vec3& v, RenderStats& stats) const {
+                               const std::array<Vec2, 4>& corner_xy, const Vec3& p, const Vec3& n, const Vec3& v,
+                               RenderStats& stats) const {
   const Vec3 axis = -scene_.projection.forward();
   FloatOps& tally = stats.environment.ops;
   const auto seen = [&](const Vec3& at, const Vec3& normal, const Vec3& to_viewer) {
@@ -98,7 +103,7 @@ Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& p
     tally += to_viewer_ops(scene_.projection);
     corners[k] = seen(frames[k].position, frames[k].normal, scene_.projection.to_viewer(frames[k].position));
   }
-  return env.sample(seen(p, n, v), corners, f.corner_xy, stats.environment);
+  return env.sample(seen(p, n, v), corners, corner_xy, stats.environment);
 }
 
 // What FragmentShader::shade counts, from one stats into another.

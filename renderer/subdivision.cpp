@@ -471,7 +471,7 @@ struct ScanAnswer {
   ScreenJacobian jacobian;
   Vec2 down;  // the step in (s, t) for a pixel down on screen, about the solution; (0, 0) if unknown
 #ifndef FB76_ARITH
-  std::optional<ScreenFrame> frame;  // where the lanes solved it
+  ScreenFrame frame;  // where the lanes solved it
 #endif
 };
 
@@ -525,10 +525,12 @@ class ScanLanes {
     NewtonLanesOut o;
     newton_in_lanes(in_, o);
     count_lanes<PowerNet>(o, counts);
+    // Counted here and added once (in registers, not through the counts' memory at each test).
+    FloatOps tally;
     for (int k = 0; k < n; ++k) {
       ScanAnswer& a = out[k];
       Vec2 at;
-      a.solve = lane_end(o, k, at, a.answer.st, counts.ops);
+      a.solve = lane_end(o, k, at, a.answer.st, tally);
       if (a.solve != Solve::inside) continue;
       a.answer.eye_depth = o.depth[k];  // E of the net at `at`, by point()'s sums
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
@@ -536,6 +538,7 @@ class ScanLanes {
       a.frame = ScreenFrame{Vec3(o.x[k], o.y[k], o.depth[k]), Vec3(o.x_s[k], o.y_s[k], o.e_s[k]),
                             Vec3(o.x_t[k], o.y_t[k], o.e_t[k])};
     }
+    counts.ops += tally;
   }
 
  private:
@@ -794,7 +797,7 @@ class Subdivider {
                               bool folds) {
     const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
     c.f.x = x, c.f.y = y, c.f.u = 0, c.f.v = 0, c.f.eye_depth = 0;
-    c.f.corner_xy = {screen[0], screen[3], screen[12], screen[15]};
+    c.f.on_screen = std::array<Vec2, 4>{screen[0], screen[3], screen[12], screen[15]};
     c.f.corner_uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
     c.u0 = piece.u0, c.v0 = piece.v0, c.du = piece.du, c.dv = piece.dv;
     c.folds = folds, c.starts = folds ? kNewtonStarts : 1;
@@ -1133,8 +1136,10 @@ class Subdivider {
   void emit_if_covered(const Piece& piece, const ScanStart& centre, const ScanAnswer& a) {
     if (a.solve == Solve::failed) ++counts_.newton_failures;
     if (a.solve != Solve::inside) return;
-    counts_.ops += kClipTestOps;
+    // The clip test is counted with what follows it: one addition to the counts, not two whose
+    // second reads what the first has not yet written back (a stall of the store buffer).
     if (a.answer.eye_depth < clip_.near || a.answer.eye_depth > clip_.far) {
+      counts_.ops += kClipTestOps;
       ++counts_.clipped;
       return;
     }
@@ -1146,27 +1151,30 @@ class Subdivider {
   void emit_scanned(const Piece& piece, const ScanAnswer& scanned, int x, int y) {
     const Answer& a = scanned.answer;
     const ScreenJacobian& j = scanned.jacobian;
-    counts_.ops += PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
+    counts_.ops += kClipTestOps + PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
     const Vec2 ju = per_parameter(j.ds, piece.du), jv = per_parameter(j.dt, piece.dv);  // screen per unit of u, of v
     const Real det = ju.x * jv.y - ju.y * jv.x;
     const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);
-    const Vec2 c(x + 0.5, y + 0.5);
 #ifndef FB76_ARITH
-    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}, scanned.frame};
+    // Field by field: an aggregate's initializer zeroes the whole fragment first (`rep stos`),
+    // whose stores the copies that read it next wait for (2026-12-24: the two-thread pictures
+    // took twice as long).
+    Fragment f;
+    f.x = x, f.y = y, f.u = uv.x, f.v = uv.y, f.eye_depth = a.eye_depth;
+    f.on_screen.emplace<ScreenFrame>(scanned.frame);  // its corners on screen its pixel's
 #else
     Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
+    const Vec2 c(x + 0.5, y + 0.5);
+    for (std::size_t k = 0; k < 4; ++k) f.on_screen[k] = c + kCorners[k];
 #endif
     // With no area on screen every corner is the centre (a degenerate footprint).
-    const std::array<Vec2, 4> offsets = abs(det) > 0 ? corner_offsets(ju, jv, det) : std::array<Vec2, 4>{};
-    for (std::size_t k = 0; k < 4; ++k) {
-      f.corner_xy[k] = c + kCornerOffsets[k];
-      f.corner_uv[k] = abs(det) > 0 ? uv + offsets[k] : uv;
+    if (abs(det) > 0) {
+      set_corner_uv(f, uv, ju, jv, det);
+    } else {
+      f.corner_uv = {uv, uv, uv, uv};
     }
     emit_in_turn(f);
   }
-
-  static constexpr std::array<Vec2, 4> kCornerOffsets = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),
-                                                         Vec2(0.5, 0.5)};
 
   // d / size for a piece's size along an axis, a power of two (1 halved at each split): in IEEE
   // arithmetic the product by its reciprocal, which is exact, is the same number without a division.
@@ -1179,21 +1187,25 @@ class Subdivider {
     }
   }
 
-  // J^-1 d in (u, v) for each corner's offset d on screen. Opposite corners' offsets are each
-  // other's negations, and in IEEE arithmetic so are their images (products by -1/2, a difference
-  // and a quotient of negated operands round to the negated number): two quotients, not four.
-  // Only the sign of a zero image can differ, which uv + 0 does not show (uv is never -0), and
-  // the sign of a NaN's.
-  static std::array<Vec2, 4> corner_offsets(const Vec2& ju, const Vec2& jv, Real det) {
+  // kPixelCorners in this arithmetic's numbers.
+  static constexpr std::array<Vec2, 4> kCorners = {Vec2(kPixelCorners[0]), Vec2(kPixelCorners[1]), Vec2(kPixelCorners[2]),
+                                                   Vec2(kPixelCorners[3])};
+
+  // The corners' parameters uv + J^-1 d for each corner's offset d on screen. Opposite corners'
+  // offsets are each other's negations, and in IEEE arithmetic so are their images (products by
+  // -1/2, a difference and a quotient of negated operands round to the negated number): two
+  // quotients, not four, and uv + (-o) is uv - o. Only the sign of a zero image can differ, which
+  // uv + 0 does not show (uv is never -0), and the sign of a NaN's. Written straight into the
+  // fragment: a copy of the offsets through the stack was read 16 bytes at a time over their
+  // 8-byte stores, a load that waits for them to reach the cache.
+  static void set_corner_uv(Fragment& f, Vec2 uv, const Vec2& ju, const Vec2& jv, Real det) {
     const auto offset = [&](Vec2 d) { return Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det; };
-    std::array<Vec2, 4> out;
     if constexpr (std::is_floating_point_v<Real>) {
-      out[0] = offset(kCornerOffsets[0]), out[1] = offset(kCornerOffsets[1]);
-      out[2] = -out[1], out[3] = -out[0];  // kCornerOffsets[2] = -[1], [3] = -[0]
+      const Vec2 a = offset(kCorners[0]), b = offset(kCorners[1]);  // kCorners[2] = -[1], [3] = -[0]
+      f.corner_uv = {uv + a, uv + b, uv - b, uv - a};
     } else {
-      for (std::size_t k = 0; k < 4; ++k) out[k] = offset(kCornerOffsets[k]);
+      for (std::size_t k = 0; k < 4; ++k) f.corner_uv[k] = uv + offset(kCorners[k]);
     }
-    return out;
   }
 
   void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {

@@ -14,7 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <optional>
+#include <variant>
 #include <vector>
 
 #include "renderer/float_ops.hpp"
@@ -49,18 +49,31 @@ struct ScreenFrame {
   Vec3 point, along_s, along_t;
 };
 
+// The offsets of a pixel's corners from its centre, in a fragment's order of corners.
+inline constexpr std::array<Vec2, 4> kPixelCorners = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),
+                                                     Vec2(0.5, 0.5)};
+
 struct Fragment {
   int x, y;        // the pixel whose centre is covered
   Real u, v;       // the patch parameters of the surface point seen at that centre
   Real eye_depth;  // its eye-space distance along the view axis
-  // The leaf's four corners, exact points of the surface: on screen and in (u, v), in the
-  // order (u0, v0), (u0, v1), (u1, v0), (u1, v1). The texture filter builds its footprint
-  // from them (Blinn & Newell 1976).
-  std::array<Vec2, 4> corner_xy;
+  // Four corners about the centre, exact points of the surface, in the order (u0, v0), (u0, v1),
+  // (u1, v0), (u1, v1): a leaf's own, or a scanned centre's pixel's (where the surface's
+  // derivatives put the pixel's corners). The texture filter builds its footprint from them
+  // (Blinn & Newell 1976), in (u, v) and on screen (corner_xy()).
   std::array<Vec2, 4> corner_uv;
-  // Of a scanned piece's centre in double precision, the point on screen; else none (the shading
-  // evaluates the patch).
-  std::optional<ScreenFrame> frame;
+  // Either the corners on screen (a leaf's), or, for a scanned centre in double precision, whose
+  // corners on screen are its pixel's, the surface's point on screen: the shading has the world's
+  // point and normal from it and need not evaluate the patch there. One or the other, so that a
+  // fragment stays 176 bytes (it is written to memory and read back on two threads).
+  std::variant<std::array<Vec2, 4>, ScreenFrame> on_screen;
+
+  std::array<Vec2, 4> corner_xy() const {
+    if (const auto* own = std::get_if<std::array<Vec2, 4>>(&on_screen)) return *own;
+    const Vec2 c(x + 0.5, y + 0.5);
+    return {c + kPixelCorners[0], c + kPixelCorners[1], c + kPixelCorners[2], c + kPixelCorners[3]};
+  }
+  const ScreenFrame* frame() const { return std::get_if<ScreenFrame>(&on_screen); }
 };
 
 struct SubdivisionCounts {

@@ -1,5 +1,7 @@
 #include "renderer/world_frame.hpp"
 
+#include <cmath>
+
 namespace fb76 {
 
 WorldFrames::WorldFrames(const ScreenProjection& projection) {
@@ -19,13 +21,14 @@ bool WorldFrames::at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& ta
   const Real floor = kTangentFloor * kTangentFloor * glm::dot(f.point, f.point);
   if (!(glm::dot(f.along_s, f.along_s) > floor && glm::dot(f.along_t, f.along_t) > floor)) return false;
   const Vec3 du = world_from_screen_ * f.along_s, dv = world_from_screen_ * f.along_t;
-  // BezierPatch::frame's normal and its test of a degenerate point.
+  // BezierPatch::frame's normal and its test of a degenerate point, on squared lengths: one
+  // square root and one division rather than three of each (the numbers differ from frame()'s
+  // by their rounding anyway).
   const Vec3 n = glm::cross(dv, du);
-  const Real len = glm::length(n);
-  const Real scale = glm::length(du) * glm::length(dv);
-  if (!(len > 1e-12 * scale && len > 0)) return false;
+  const Real len2 = glm::dot(n, n);
+  if (!(len2 > 1e-24 * (glm::dot(du, du) * glm::dot(dv, dv)) && len2 > 0)) return false;
   out.position = world_from_screen_ * (f.point - offset_);
-  out.normal = n / len;
+  out.normal = n * (1 / std::sqrt(len2));
   return true;
 }
 

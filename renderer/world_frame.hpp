@@ -30,9 +30,12 @@ class WorldFrames {
   // scanned piece's are about 10^-3 of it, rounding leaves about 10^-15.
   static constexpr Real kTangentFloor = 1e-6;
   // The tangents' test (three squared lengths, the floor, two compares); the point and two
-  // tangents each a 3 x 3 product, the point's offset first; then frame()'s.
+  // tangents each a 3 x 3 product, the point's offset first; the normal's cross product, three
+  // squared lengths, the degenerate test (two products, two compares), a square root, a
+  // reciprocal and the scaling.
   static constexpr FloatOps kOps = FloatOps{.add = 6, .mul = 11} + ops::compares(2) + FloatOps{.add = 3} +
-                                   3 * FloatOps{.add = 6, .mul = 9} + BezierPatch::kFrameOps;
+                                   3 * FloatOps{.add = 6, .mul = 9} + ops::kCross3 + 3 * ops::kDot3 +
+                                   FloatOps{.mul = 2} + ops::compares(2) + FloatOps{.mul = 3, .div = 1, .sqrt = 1};
   // Into `out`, unless the point is degenerate (false: `out` is left as it was). Counts kOps
   // into `tally`.
   bool at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& tally) const;

@@ -27,8 +27,8 @@ struct FragmentOf {
   int x, y;
   R u, v;
   R eye_depth;
-  std::array<glm::vec<2, R>, 4> corner_xy;
   std::array<glm::vec<2, R>, 4> corner_uv;
+  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen (fb76::Fragment's first kind)
 };
 
 template <class R>

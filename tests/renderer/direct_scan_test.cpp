@@ -172,11 +172,11 @@ TEST(DirectScan, ScannedCentresBringTheSurfacesFrameFromTheScreen) {
     for (const ScreenPatchEntry& patch : screen.patches)
       subdivide(patch.screen, window, screen.clip(), default_visits(window), counts,
                 [&](const Fragment& f) {
-                  if (!f.frame) return void(++unframed);
+                  if (!f.frame()) return void(++unframed);
                   ++framed;
                   FloatOps tally;
                   BezierPatch::Frame got;
-                  if (!frames.at(*f.frame, got, tally)) return void(++refused);
+                  if (!frames.at(*f.frame(), got, tally)) return void(++refused);
                   const BezierPatch::Frame want = patch.world->frame(f.u, f.v);
                   position = std::max(position, glm::length(got.position - want.position) / 3.0);
                   normal = std::max(normal, std::atan2(glm::length(glm::cross(got.normal, want.normal)),

@@ -20,11 +20,9 @@ bool FragmentShader::from_screen(const Fragment& f, BezierPatch::Frame& out, Ren
 
 Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {
   BezierPatch::Frame at;
-  if (!from_screen(f, at, tally)) {
-    ++tally.patch_evaluations;
-    at = patch.world->frame(f.u, f.v, tally.shading);
-  }
-  return shade_at(patch, f, at, tally);
+  if (from_screen(f, at, tally)) return shade_at(patch, f, at, tally);
+  ++tally.patch_evaluations;
+  return shade_at(patch, f, patch.world->frame(f.u, f.v, tally.shading), tally);
 }
 
 void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,

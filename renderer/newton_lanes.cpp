@@ -188,8 +188,8 @@ class LaneGroup {
     // derivatives where each lane stopped (the net's last point, every lane's); and the start
     // each solution gives the centre below.
     Lanes at_ds_x{}, at_ds_y{}, at_dt_x{}, at_dt_y{}, down_s{}, down_t{}, depth{};
-    LanePoint qs{}, qt{};
-    LaneDepth e{};
+    [[maybe_unused]] LanePoint qs{}, qt{};
+    [[maybe_unused]] LaneDepth e{};
     if constexpr (std::is_same_v<In, NewtonLanesIn>) {
       if (evaluated_) {
         e = net_.depth();
@@ -215,9 +215,11 @@ class LaneGroup {
     store(out.at_ds_x + c, at_ds_x), store(out.at_ds_y + c, at_ds_y);
     store(out.at_dt_x + c, at_dt_x), store(out.at_dt_y + c, at_dt_y);
     store(out.down_s + c, down_s), store(out.down_t + c, down_t), store(out.depth + c, depth);
-    store(out.x + c, last_x_), store(out.y + c, last_y_);
-    store(out.x_s + c, qs.x), store(out.y_s + c, qs.y), store(out.e_s + c, e.e_s);
-    store(out.x_t + c, qt.x), store(out.y_t + c, qt.y), store(out.e_t + c, e.e_t);
+    if constexpr (std::is_same_v<In, NewtonLanesIn>) {
+      store(out.x + c, last_x_), store(out.y + c, last_y_);
+      store(out.x_s + c, qs.x), store(out.y_s + c, qs.y), store(out.e_s + c, e.e_s);
+      store(out.x_t + c, qt.x), store(out.y_t + c, qt.y), store(out.e_t + c, e.e_t);
+    }
   }
 
  private:

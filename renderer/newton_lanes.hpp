@@ -67,7 +67,7 @@ struct NewtonLanesOut {
   // ... and there the net's X and Y (with E, its homogeneous point) and the derivatives of X, Y
   // and E along s and along t: the surface's point and tangents on screen, which the shading
   // maps back to the world (renderer/world_frame.hpp) rather than evaluating the patch again
-  // (the leaves: X and Y, the derivatives 0).
+  // (of a scanned piece's centres only).
   double x[kNewtonBatch], y[kNewtonBatch];
   double x_s[kNewtonBatch], y_s[kNewtonBatch], e_s[kNewtonBatch];
   double x_t[kNewtonBatch], y_t[kNewtonBatch], e_t[kNewtonBatch];

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <type_traits>
+#include <vector>
 
 #include "renderer/lane_builds.hpp"
 #include "renderer/newton_lanes.hpp"
@@ -85,15 +87,19 @@ NewtonLanesIn alone(const NewtonLanesIn& in, int k) {
   return one;
 }
 
+// The frame on screen is a scanned piece's only.
+template <class In>
 void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, int j) {
   EXPECT_EQ(a.end[i], b.end[j]);
-  for (const auto field : {&NewtonLanesOut::s, &NewtonLanesOut::t, &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
-                           &NewtonLanesOut::ds_y, &NewtonLanesOut::dt_x, &NewtonLanesOut::dt_y, &NewtonLanesOut::at_ds_x,
-                           &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,
-                           &NewtonLanesOut::down_s, &NewtonLanesOut::down_t, &NewtonLanesOut::depth, &NewtonLanesOut::x,
-                           &NewtonLanesOut::y, &NewtonLanesOut::x_s, &NewtonLanesOut::y_s, &NewtonLanesOut::e_s,
-                           &NewtonLanesOut::x_t, &NewtonLanesOut::y_t, &NewtonLanesOut::e_t})
-    EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
+  std::vector<double (NewtonLanesOut::*)[kNewtonBatch]> fields = {
+      &NewtonLanesOut::s,       &NewtonLanesOut::t,       &NewtonLanesOut::residual, &NewtonLanesOut::ds_x,
+      &NewtonLanesOut::ds_y,    &NewtonLanesOut::dt_x,    &NewtonLanesOut::dt_y,     &NewtonLanesOut::at_ds_x,
+      &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,  &NewtonLanesOut::down_s,
+      &NewtonLanesOut::down_t,  &NewtonLanesOut::depth};
+  if (std::is_same_v<In, NewtonLanesIn>)
+    fields.insert(fields.end(), {&NewtonLanesOut::x, &NewtonLanesOut::y, &NewtonLanesOut::x_s, &NewtonLanesOut::y_s,
+                                 &NewtonLanesOut::e_s, &NewtonLanesOut::x_t, &NewtonLanesOut::y_t, &NewtonLanesOut::e_t});
+  for (const auto field : fields) EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
 }
 
 std::uint64_t tally(const NewtonLanesOut& o) { return o.points + o.residuals + o.derivations + o.updates + o.near_tests; }
@@ -168,8 +174,6 @@ void expect_footprint_derivatives(const NewtonLeavesIn&, const NewtonLanesOut& o
   EXPECT_EQ(o.down_s[k], 0.0);
   EXPECT_EQ(o.down_t[k], 0.0);
   EXPECT_EQ(o.depth[k], 0.0);
-  EXPECT_EQ(o.x_s[k], 0.0);
-  EXPECT_EQ(o.e_t[k], 0.0);
 }
 
 NewtonLanesIn pieces(std::mt19937& rng, int n) {
@@ -190,7 +194,7 @@ void check_width(void (*solve)(const In&, NewtonLanesOut&), In (*make)(std::mt19
     for (int k = 0; k < in.n; ++k) {
       NewtonLanesOut one{};
       solve(alone(in, k), one);
-      expect_same_lane(together, k, one, 0);
+      expect_same_lane<In>(together, k, one, 0);
       alone_tally += tally(one), alone_points += one.points;
       ++ends[static_cast<int>(together.end[k])];
       if (together.end[k] == LaneEnd::stopped && together.residual[k] < kGoal) {
@@ -220,7 +224,7 @@ void check_widths_agree(In (*make)(std::mt19937&, int), void (*wide)(const In&, 
     NewtonLanesOut two{}, other{};
     newton_in_lanes_2(in, two);
     wide(in, other);
-    for (int k = 0; k < in.n; ++k) expect_same_lane(two, k, other, k);
+    for (int k = 0; k < in.n; ++k) expect_same_lane<In>(two, k, other, k);
     EXPECT_EQ(tally(two), tally(other));
   }
 }

@@ -44,7 +44,7 @@ class FragmentList {
   void clear() noexcept;
   ~FragmentList() { clear(); }
 
-  static constexpr std::size_t kBlockRoom = 256;  // fragments (40 KiB)
+  static constexpr std::size_t kBlockRoom = 256;  // fragments (44 KiB)
 
   // Publishes the list when it goes, also when the writing throws.
   class Publisher {

@@ -7,7 +7,8 @@
 // * scan: a piece up to kScanSize pixels across whose image is nearly the bilinear map of its
 //   corners and cannot fold is not split further: Newton finds each of its pixel centres on its
 //   own net. The coverage and the surface points are those of `pixel` (to Newton's goal), the
-//   texture footprint is each pixel's own, and the host does several times less work.
+//   texture footprint is each pixel's own, the shading has each centre's point and normal from
+//   the Newton that found it (renderer/world_frame.hpp), and the host does several times less work.
 #pragma once
 
 #include <optional>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -395,21 +396,31 @@ std::size_t BandPatches::begin_shading(Ahead& ahead) const {
   return chunks;
 }
 
+namespace {
+
+// Every cache line of a fragment asked for (it may begin within one and span four).
+void ask_for(const Fragment* fragment) {
+  constexpr std::uintptr_t kLine = 64;
+  const auto first = reinterpret_cast<std::uintptr_t>(fragment) & ~(kLine - 1);
+  const auto last = reinterpret_cast<std::uintptr_t>(fragment) + sizeof(Fragment) - 1;
+  for (std::uintptr_t line = first; line <= last; line += kLine) __builtin_prefetch(reinterpret_cast<const void*>(line));
+}
+
+}  // namespace
+
 void BandPatches::shade_chunk(Ahead& ahead, std::size_t chunk) const {
   const FragmentShader& shader = stores_->store.shader();
   const std::size_t end = std::min(ahead.to_shade.size(), (chunk + 1) * Ahead::kChunk);
   // The fragments were written past the cache by another thread (renderer/fragment_list.hpp):
-  // every line of each is asked for kPrefetch slots ahead of its shading, else the shading waits
-  // for the memory at each, as the forecast did.
+  // each is asked for kPrefetch slots ahead of its shading, else the shading waits for the memory
+  // at each, as the forecast did.
   constexpr std::size_t kPrefetch = 8;
   const auto ask = [&](std::size_t from, std::size_t to) {
-    for (std::size_t k = from; k < std::min(to, end); ++k) {
-      const char* f = reinterpret_cast<const char*>(ahead.to_shade[k].fragment);
-      for (std::size_t b = 0; b < sizeof(Fragment); b += 64) __builtin_prefetch(f + b);
-    }
+    for (std::size_t k = from; k < std::min(to, end); ++k) ask_for(ahead.to_shade[k].fragment);
   };
   ask(chunk * Ahead::kChunk, chunk * Ahead::kChunk + kPrefetch);
-  // Up to four slots at a time of one patch, whose centres' frames are evaluated together.
+  // Up to four slots at a time of one patch, whose centres' frames (where they bring none from
+  // the screen) are evaluated together.
   for (std::size_t slot = chunk * Ahead::kChunk; slot < end;) {
     const ScreenPatchEntry* patch = ahead.to_shade[slot].patch;
     const Fragment* group[FragmentShader::kGroup];

@@ -25,26 +25,31 @@ Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, R
   return shade_at(patch, f, patch.world->frame(f.u, f.v, tally.shading), tally);
 }
 
-void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,
-                           RenderStats& tally, Shaded* out) const {
-  if (n < 1 || n > kGroup) throw std::invalid_argument("FragmentShader::shade: 1 to 4 fragments a group");
+std::array<BezierPatch::Frame, FragmentShader::kGroup> FragmentShader::frames_for(const ScreenPatchEntry& patch,
+                                                                                const Fragment* const* fragments, int n,
+                                                                                RenderStats& tally) const {
   // The frames the fragments bring from the screen; the others' evaluated together.
   std::array<BezierPatch::Frame, kGroup> at;
   std::array<int, kGroup> evaluated;
   int m = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < n; ++k)
     if (!from_screen(*fragments[k], at[k], tally)) evaluated[m++] = k;
+  if (m == 0) return at;
+  std::array<Vec2, kGroup> uv;
+  for (int i = 0; i < kGroup; ++i) {
+    const Fragment& f = *fragments[evaluated[i < m ? i : 0]];
+    uv[i] = Vec2(f.u, f.v);
   }
-  if (m > 0) {
-    std::array<Vec2, kGroup> uv;
-    for (int i = 0; i < kGroup; ++i) {
-      const Fragment& f = *fragments[evaluated[i < m ? i : 0]];
-      uv[i] = Vec2(f.u, f.v);
-    }
-    const std::array<BezierPatch::Frame, kGroup> frames = patch.world->frames(uv, tally.shading, m);
-    for (int i = 0; i < m; ++i) at[evaluated[i]] = frames[i];
-    tally.patch_evaluations += m;
-  }
+  const std::array<BezierPatch::Frame, kGroup> frames = patch.world->frames(uv, tally.shading, m);
+  for (int i = 0; i < m; ++i) at[evaluated[i]] = frames[i];
+  tally.patch_evaluations += m;
+  return at;
+}
+
+void FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n,
+                           RenderStats& tally, Shaded* out) const {
+  if (n < 1 || n > kGroup) throw std::invalid_argument("FragmentShader::shade: 1 to 4 fragments a group");
+  const std::array<BezierPatch::Frame, kGroup> at = frames_for(patch, fragments, n, tally);
   // Field by field: GCC 12 copies a Shaded through the stack in 16-byte moves, the first of which
   // reads the 2-byte intensity just stored there, a load no store can forward (a stall that was
   // half the grouped shading's own time, 2026-12-24).

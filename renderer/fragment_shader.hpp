@@ -6,6 +6,8 @@
 // shade fragments on several host threads at once (renderer/band_renderer.cpp).
 #pragma once
 
+#include <array>
+
 #include "framebuffer/word.hpp"
 #include "renderer/float_ops.hpp"
 #include "renderer/real.hpp"
@@ -42,8 +44,9 @@ class FragmentShader {
 
   // Counts into `tally` the fields add_shading() moves.
   Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
-  // The same for n <= kGroup fragments of one patch, into out[0 .. n), their centres' frames
-  // evaluated together (BezierPatch::frames): each as shade() makes it, with the same counts.
+  // The same for n <= kGroup fragments of one patch, into out[0 .. n), the centres' frames that
+  // come from no frame on screen evaluated together (BezierPatch::frames): each as shade() makes
+  // it, with the same counts.
   static constexpr int kGroup = 4;
   void shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n, RenderStats& tally,
              Shaded* out) const;
@@ -52,6 +55,9 @@ class FragmentShader {
   // The surface's point and normal at the fragment's centre from its frame on screen, where it
   // has one that is not degenerate (false: the patch is to be evaluated there).
   bool from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const;
+  // The centres' frames of n <= kGroup fragments of one patch.
+  std::array<BezierPatch::Frame, kGroup> frames_for(const ScreenPatchEntry& patch, const Fragment* const* fragments,
+                                                    int n, RenderStats& tally) const;
   Shaded shade_at(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
                   RenderStats& tally) const;
   SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,

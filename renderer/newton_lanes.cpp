@@ -1,8 +1,9 @@
 // The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, 4 with AVX2,
 // or 8 with AVX-512; renderer/CMakeLists.txt). Each lane repeats solve_centre
-// (renderer/subdivision.cpp) on PowerNet's or BernsteinNet's sums, operation for operation:
-// tests/renderer/newton_lanes_test.cpp compares each lane with its centre alone and the widths
-// with each other.
+// (renderer/subdivision.cpp) on PowerNet's or BernsteinNet's sums, operation for operation, and
+// a scanned piece's lane also gives the net's point and slopes where it stopped (its frame on
+// screen): tests/renderer/newton_lanes_test.cpp compares each lane with its centre alone, the
+// point and slopes with the net's direct sums, and the widths with each other.
 #include "renderer/newton_lanes.hpp"
 
 #include <type_traits>

@@ -14,12 +14,13 @@ WorldFrames::WorldFrames(const ScreenProjection& projection) {
 }
 
 bool WorldFrames::at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& tally) const {
-  tally += kOps;
+  tally += kTangentTestOps;
   // A tangent short against the point itself is mostly rounding: the net's numbers are of the
   // point's size, and along a collapsed edge (the knob's apex, the bottom's centre) a slope of
   // zero comes out of its sums as their rounding. frame() would step towards the patch's centre.
   const Real floor = kTangentFloor * kTangentFloor * glm::dot(f.point, f.point);
   if (!(glm::dot(f.along_s, f.along_s) > floor && glm::dot(f.along_t, f.along_t) > floor)) return false;
+  tally += kNormalTestOps;
   const Vec3 du = world_from_screen_ * f.along_s, dv = world_from_screen_ * f.along_t;
   // BezierPatch::frame's normal and its test of a degenerate point, on squared lengths: one
   // square root and one division rather than three of each (the numbers differ from frame()'s
@@ -27,6 +28,7 @@ bool WorldFrames::at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& ta
   const Vec3 n = glm::cross(dv, du);
   const Real len2 = glm::dot(n, n);
   if (!(len2 > 1e-24 * (glm::dot(du, du) * glm::dot(dv, dv)) && len2 > 0)) return false;
+  tally += kPointOps;
   out.position = world_from_screen_ * (f.point - offset_);
   out.normal = n * (1 / std::sqrt(len2));
   return true;

@@ -18,7 +18,7 @@
 #include "renderer/camera.hpp"
 #include "renderer/float_ops.hpp"
 #include "renderer/real.hpp"
-#include "renderer/subdivision.hpp"
+#include "renderer/fragment.hpp"
 
 namespace fb76 {
 
@@ -27,17 +27,21 @@ class WorldFrames {
   explicit WorldFrames(const ScreenProjection& projection);
 
   // Tangents shorter than this much of the point's length (in screen numbers) are refused: a
-  // scanned piece's are about 10^-3 of it, rounding leaves about 10^-15.
+  // scanned piece's are about 10^-3 of it, rounding leaves about 10^-15. (In the orthographic
+  // projection E is in world units and may be far larger than X and Y: a tangent is then refused
+  // sooner, and the patch evaluated, which is slower but never wrong.)
   static constexpr Real kTangentFloor = 1e-6;
-  // The tangents' test (three squared lengths, the floor, two compares); the point and two
-  // tangents each a 3 x 3 product, the point's offset first; the normal's cross product, three
-  // squared lengths, the degenerate test (two products, two compares), a square root, a
-  // reciprocal and the scaling.
-  static constexpr FloatOps kOps = FloatOps{.add = 6, .mul = 11} + ops::compares(2) + FloatOps{.add = 3} +
-                                   3 * FloatOps{.add = 6, .mul = 9} + ops::kCross3 + 3 * ops::kDot3 +
-                                   FloatOps{.mul = 2} + ops::compares(2) + FloatOps{.mul = 3, .div = 1, .sqrt = 1};
-  // Into `out`, unless the point is degenerate (false: `out` is left as it was). Counts kOps
-  // into `tally`.
+  // What at() computes, in the order it may stop: the tangents' test (three squared lengths, the
+  // floor, two compares); the two tangents each a 3 x 3 product, the normal's cross product,
+  // three squared lengths and the degenerate test (two products, two compares); the point (its
+  // offset, a 3 x 3 product), a square root, a reciprocal and the normal's scaling.
+  static constexpr FloatOps kTangentTestOps = 3 * ops::kDot3 + FloatOps{.mul = 1} + ops::compares(2);
+  static constexpr FloatOps kNormalTestOps =
+      2 * FloatOps{.add = 6, .mul = 9} + ops::kCross3 + 3 * ops::kDot3 + FloatOps{.mul = 2} + ops::compares(2);
+  static constexpr FloatOps kPointOps = FloatOps{.add = 9, .mul = 9} + FloatOps{.mul = 3, .div = 1, .sqrt = 1};
+  static constexpr FloatOps kOps = kTangentTestOps + kNormalTestOps + kPointOps;
+  // Into `out`, unless the point is degenerate (false: `out` is left as it was). Counts into
+  // `tally` what it computed: kOps where it gives the frame.
   bool at(const ScreenFrame& f, BezierPatch::Frame& out, FloatOps& tally) const;
 
  private:

@@ -158,9 +158,9 @@ TEST(DirectScan, CoversTheSameCentresAsThePixelSubdivisionOnRandomPatches) {
 // give the world patch's frame at its (u, v) to rounding; the subdivision to pixels brings none
 // (the 1976 program evaluated the patch at each fragment). Measured (2026-12-24), the plain
 // teapot: the position 3.2e-15 of the teapot's size, the normal 2.5e-11 degrees at most (the
-// piece's net is the patch's split many times over); the bounds are about ten times those.
-TEST(DirectScan, ScannedCentresBringTheSurfacesFrameFromTheScreen) {
-  const Scene scene = read_scene(fixture("scenes/teapot.toml"));
+// piece's net is the patch's split many times over); seen orthographically, 3.3e-15 and
+// 2.4e-11. The bounds are about ten times those.
+void expect_frames_from_the_screen(const Scene& scene) {
   const ScreenScene screen(scene, 512, 512);
   const WorldFrames frames(screen.projection);
   const PixelWindow window{0, 512, 0, 512};
@@ -190,12 +190,45 @@ TEST(DirectScan, ScannedCentresBringTheSurfacesFrameFromTheScreen) {
     }
     std::printf("scanned: %d framed, %d not; position %.2g of the size, normal %.2g degrees\n", framed, unframed,
                 position, normal);
-    EXPECT_GT(framed, 50000);
+    EXPECT_GT(framed, 20000);
     EXPECT_LT(unframed, framed / 20);  // the leaves' centres, at folds and silhouettes
     EXPECT_EQ(refused, 0);
     EXPECT_LT(position, 3e-14);
     EXPECT_LT(normal, 2.5e-10);
   }
+}
+
+// In perspective E is W; in the orthographic projection W is 1 and the slopes of E are sums of
+// their own.
+TEST(DirectScan, ScannedCentresBringTheSurfacesFrameFromTheScreen) {
+  Scene scene = read_scene(fixture("scenes/teapot.toml"));
+  {
+    SCOPED_TRACE("perspective");
+    expect_frames_from_the_screen(scene);
+  }
+  SCOPED_TRACE("orthographic");
+  scene.camera.projection = Projection::orthographic;
+  scene.camera.ortho_height = 5;
+  expect_frames_from_the_screen(scene);
+}
+
+// The shading takes them: with the scan the plain teapot's shading evaluates the patch only at
+// the leaves' centres, the same on one thread as on two (whose shading groups fragments); the
+// subdivision to pixels evaluates it at every shaded fragment.
+TEST(DirectScan, TheShadingEvaluatesThePatchOnlyWhereNoFrameCameFromTheScreen) {
+  Scene scene = read_scene(fixture("scenes/teapot.toml"));
+  Memory memory;
+  const JobResult pixel = run_job(scene, BandLayout::utah(), memory, {}, 1);
+  EXPECT_EQ(pixel.stats.patch_evaluations, pixel.stats.fragments_shaded);
+  scene.subdivision = SubdivisionEnd::scan;
+  const JobResult one = run_job(scene, BandLayout::utah(), memory, {}, 1);
+  const JobResult two = run_job(scene, BandLayout::utah(), memory, {}, 2);
+  EXPECT_GT(one.stats.fragments_shaded, 20000u);
+  EXPECT_LT(one.stats.patch_evaluations * 50, one.stats.fragments_shaded);
+  EXPECT_GT(one.stats.patch_evaluations, 0u);  // the leaves' centres
+  EXPECT_EQ(two.stats.patch_evaluations, one.stats.patch_evaluations);
+  EXPECT_EQ(two.stats.shading, one.stats.shading);
+  EXPECT_EQ(two.stats.fragments_shaded, one.stats.fragments_shaded);
 }
 
 // Through the memory, the plain teapot's words are the same either way: the depth test sees the

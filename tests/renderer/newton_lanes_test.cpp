@@ -19,7 +19,8 @@ namespace {
 constexpr double kGoal = 1e-9;
 
 // A piece some 6 pixels across near (200, 100), nearly bilinear, under a perspective whose W
-// (= E) changes by a few per cent across it: its net in the power basis of its square.
+// changes by a few per cent across it, with an eye depth E of its own: its net in the power
+// basis of its square.
 NewtonLanesIn piece(std::mt19937& rng) {
   std::uniform_real_distribution<double> small(-0.3, 0.3);
   NewtonLanesIn in{};
@@ -31,8 +32,12 @@ NewtonLanesIn piece(std::mt19937& rng) {
       const double x = (i == 0 && j == 0 ? 200 : i == 1 && j == 0 ? 6 : i == 0 && j == 1 ? 1 : i + j <= 3 ? small(rng) : 0);
       const double y = (i == 0 && j == 0 ? 100 : i == 0 && j == 1 ? 6 : i == 1 && j == 0 ? -1 : i + j <= 3 ? small(rng) : 0);
       const double w = i == 0 && j == 0 ? w0 : i == 1 && j == 0 ? dw_s : i == 0 && j == 1 ? dw_t : 0;
+      // E is W's in perspective; here another polynomial (as in an orthographic view, where W
+      // is 1), so that a lane that sums W for E is seen.
+      const double e = i == 0 && j == 0 ? 1.5 * w0 : i == 1 && j == 0 ? -dw_t : i == 0 && j == 1 ? dw_s
+                       : i + j <= 3 ? 0.1 * small(rng) : 0;
       in.a[4 * i + j][0] = x * w0, in.a[4 * i + j][1] = y * w0;
-      in.a[4 * i + j][2] = in.a[4 * i + j][3] = w;
+      in.a[4 * i + j][2] = e, in.a[4 * i + j][3] = w;
     }
   in.converged = kGoal;
   in.max_steps = 40;

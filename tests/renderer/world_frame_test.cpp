@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -102,22 +103,21 @@ Worst compare_on_the_teapot(Projection projection, int cameras, std::uint32_t se
 // 7.9e-12 degrees at most, in the orthographic projection 8.3e-15 and 7.0e-12. The bounds are
 // about ten times those (3.5 times for the position, a few units in the last place); a normal of
 // the wrong sign is 180 degrees out, a point without its offset is units away.
-TEST(WorldFrames, AreThePatchsFramesToRoundingInPerspective) {
-  const Worst w = compare_on_the_teapot(Projection::perspective, 12, 1);
+void expect_the_patchs_frames(Projection projection, std::uint32_t seed, const char* name) {
+  const Worst w = compare_on_the_teapot(projection, 12, seed);
   EXPECT_EQ(w.refused, 0);
   EXPECT_GT(w.points, 3000);
   EXPECT_LT(w.position, 3e-14);
   EXPECT_LT(w.normal, 8e-11);
-  std::printf("perspective: position %.2g of the size, normal %.2g degrees\n", w.position, w.normal);
+  std::printf("%s: position %.2g of the size, normal %.2g degrees\n", name, w.position, w.normal);
+}
+
+TEST(WorldFrames, AreThePatchsFramesToRoundingInPerspective) {
+  expect_the_patchs_frames(Projection::perspective, 1, "perspective");
 }
 
 TEST(WorldFrames, AreThePatchsFramesToRoundingInTheOrthographicProjection) {
-  const Worst w = compare_on_the_teapot(Projection::orthographic, 12, 2);
-  EXPECT_EQ(w.refused, 0);
-  EXPECT_GT(w.points, 3000);
-  EXPECT_LT(w.position, 3e-14);
-  EXPECT_LT(w.normal, 8e-11);
-  std::printf("orthographic: position %.2g of the size, normal %.2g degrees\n", w.position, w.normal);
+  expect_the_patchs_frames(Projection::orthographic, 2, "orthographic");
 }
 
 // Where the patch collapses to a point (u = 0 on the knob and the bottom), frame() steps towards

@@ -1,5 +1,5 @@
 // The world's point and unit normal of a surface point known on screen (a scanned centre's
-// ScreenFrame, renderer/subdivision.hpp), without evaluating the patch there again.
+// ScreenFrame, renderer/fragment.hpp), without evaluating the patch there again.
 //
 // The projection's rows X, Y and E are an invertible affine map of the world point in either
 // projection: (X, Y, E) = M p + a (E is the eye depth; perspective divides by W = E, the
@@ -17,8 +17,8 @@
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
 #include "renderer/float_ops.hpp"
-#include "renderer/real.hpp"
 #include "renderer/fragment.hpp"
+#include "renderer/real.hpp"
 
 namespace fb76 {
 

@@ -80,17 +80,19 @@ SurfaceSample FragmentShader::surface_sample(const ScreenPatchEntry& patch, cons
   const SurfaceTexture* texture = patch.object->texture.get();
   const bool reflects = patch.object->reflectivity > 0 && scene_.scene.environment;
   if (!texture && !reflects) return s;
-  const std::array<Vec2, 4> corner_xy = f.corner_xy();
+  const std::array<Vec2, 4> corner_xy = f.corner_xy(), corner_uv = f.corner_uv();
+  if (f.scanned()) tally.shading += Fragment::kCornerUvOps;
   if (texture)
-    s.pattern = texture->sample(footprint_from_corners(Vec2(f.u, f.v), corner_xy, f.corner_uv, tally.texture.ops),
+    s.pattern = texture->sample(footprint_from_corners(Vec2(f.u, f.v), corner_xy, corner_uv, tally.texture.ops),
                                 tally.texture);
-  if (reflects) s.reflected = reflected(*scene_.scene.environment, patch, f, corner_xy, at.position, s.n, s.v, tally);
+  if (reflects)
+    s.reflected = reflected(*scene_.scene.environment, patch, corner_xy, corner_uv, at.position, s.n, s.v, tally);
   return s;
 }
 
 // The environment seen in the mirror direction at the centre and at the fragment's corners.
-Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f,
-                               const std::array<Vec2, 4>& corner_xy, const Vec3& p, const Vec3& n, const Vec3& v,
+Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& patch, const std::array<Vec2, 4>& corner_xy,
+                               const std::array<Vec2, 4>& corner_uv, const Vec3& p, const Vec3& n, const Vec3& v,
                                RenderStats& stats) const {
   const Vec3 axis = -scene_.projection.forward();
   FloatOps& tally = stats.environment.ops;
@@ -99,7 +101,7 @@ Real FragmentShader::reflected(const Environment& env, const ScreenPatchEntry& p
     tally += kTowardsOps + kMirrorOps;
     return env.seen_direction(at, mirror_direction(towards(normal, view), view), tally);
   };
-  const std::array<BezierPatch::Frame, 4> frames = patch.world->frames(f.corner_uv, tally);
+  const std::array<BezierPatch::Frame, 4> frames = patch.world->frames(corner_uv, tally);
   std::array<Vec3, 4> corners;
   for (int k = 0; k < 4; ++k) {
     ++stats.patch_evaluations;

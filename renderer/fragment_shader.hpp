@@ -62,8 +62,8 @@ class FragmentShader {
                   RenderStats& tally) const;
   SurfaceSample surface_sample(const ScreenPatchEntry& patch, const Fragment& f, const BezierPatch::Frame& at,
                                RenderStats& tally) const;
-  Real reflected(const Environment& env, const ScreenPatchEntry& patch, const Fragment& f,
-                 const std::array<Vec2, 4>& corner_xy, const Vec3& p, const Vec3& n, const Vec3& v,
+  Real reflected(const Environment& env, const ScreenPatchEntry& patch, const std::array<Vec2, 4>& corner_xy,
+                 const std::array<Vec2, 4>& corner_uv, const Vec3& p, const Vec3& n, const Vec3& v,
                  RenderStats& stats) const;
 
   const ScreenScene& scene_;

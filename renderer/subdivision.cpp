@@ -618,8 +618,9 @@ constexpr FloatOps kHullRowOps = ops::compares(6) + ops::compares(3);
 constexpr FloatOps kHullRowEdgeOps = FloatOps{.add = 3, .mul = 2, .div = 1} + ops::compares(2);
 // Of a solved centre's start for the one below it: the sum.
 constexpr FloatOps kPixelDownOps{.add = 2};
-// Of a scanned fragment's corners: the two columns of J, its determinant and four corners.
-constexpr FloatOps kScannedCornersOps = FloatOps{.add = 1, .mul = 2, .div = 4} + 4 * FloatOps{.add = 6, .mul = 4, .div = 2};
+// Of a scanned fragment's corners: the two columns of J (its determinant and the four corners
+// are Fragment::kCornerUvOps, counted where they are computed).
+constexpr FloatOps kScannedColumnsOps{.div = 4};
 
 class Subdivider {
  public:
@@ -797,8 +798,14 @@ class Subdivider {
                               bool folds) {
     const Real u1 = piece.u0 + piece.du, v1 = piece.v0 + piece.dv;
     c.f.x = x, c.f.y = y, c.f.u = 0, c.f.v = 0, c.f.eye_depth = 0;
-    c.f.on_screen = std::array<Vec2, 4>{screen[0], screen[3], screen[12], screen[15]};
+#ifndef FB76_ARITH
+    LeafCorners& corners = c.f.shape.emplace<LeafCorners>();
+    corners.xy = {screen[0], screen[3], screen[12], screen[15]};
+    corners.uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
+#else
+    c.f.on_screen = {screen[0], screen[3], screen[12], screen[15]};
     c.f.corner_uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
+#endif
     c.u0 = piece.u0, c.v0 = piece.v0, c.du = piece.du, c.dv = piece.dv;
     c.folds = folds, c.starts = folds ? kNewtonStarts : 1;
   }
@@ -1147,32 +1154,30 @@ class Subdivider {
   }
 
   // A scanned fragment's corners are those of its own pixel, at the parameters the surface's
-  // derivatives there give them: the texture filter's affine map is then the pixel's.
+  // derivatives there give them: the texture filter's affine map is then the pixel's. In double
+  // precision the fragment holds the derivatives per unit of u and of v, and the corners' (u, v)
+  // are computed where a texture or a reflection needs them (Fragment::corner_uv()).
   void emit_scanned(const Piece& piece, const ScanAnswer& scanned, int x, int y) {
     const Answer& a = scanned.answer;
     const ScreenJacobian& j = scanned.jacobian;
-    counts_.ops += kClipTestOps + PowerNet::kDerivativesOps + kDerivativeOps + kScannedCornersOps;
+    counts_.ops += kClipTestOps + PowerNet::kDerivativesOps + kDerivativeOps + kScannedColumnsOps;
     const Vec2 ju = per_parameter(j.ds, piece.du), jv = per_parameter(j.dt, piece.dv);  // screen per unit of u, of v
-    const Real det = ju.x * jv.y - ju.y * jv.x;
     const Vec2 uv(piece.u0 + a.st.x * piece.du, piece.v0 + a.st.y * piece.dv);
 #ifndef FB76_ARITH
     // Field by field: an aggregate's initializer zeroes the whole fragment first (`rep stos`),
     // whose stores the copies that read it next wait for (2026-12-24: the two-thread pictures
-    // took twice as long).
+    // took twice as long); and a centre built apart and copied in is read over its own stores.
     Fragment f;
     f.x = x, f.y = y, f.u = uv.x, f.v = uv.y, f.eye_depth = a.eye_depth;
-    f.on_screen.emplace<ScreenFrame>(scanned.frame);  // its corners on screen its pixel's
+    ScannedCentre& centre = f.shape.emplace<ScannedCentre>();
+    centre.frame = scanned.frame, centre.ju = ju, centre.jv = jv;
 #else
+    counts_.ops += ::fb76::Fragment::kCornerUvOps;
     Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
     const Vec2 c(x + 0.5, y + 0.5);
     for (std::size_t k = 0; k < 4; ++k) f.on_screen[k] = c + kCorners[k];
+    set_corner_uv(f, uv, ju, jv);
 #endif
-    // With no area on screen every corner is the centre (a degenerate footprint).
-    if (abs(det) > 0) {
-      set_corner_uv(f, uv, ju, jv, det);
-    } else {
-      f.corner_uv = {uv, uv, uv, uv};
-    }
     emit_in_turn(f);
   }
 
@@ -1187,26 +1192,24 @@ class Subdivider {
     }
   }
 
+#ifdef FB76_ARITH
   // kPixelCorners in this arithmetic's numbers.
   static constexpr std::array<Vec2, 4> kCorners = {Vec2(kPixelCorners[0]), Vec2(kPixelCorners[1]), Vec2(kPixelCorners[2]),
                                                    Vec2(kPixelCorners[3])};
 
-  // The corners' parameters uv + J^-1 d for each corner's offset d on screen. Opposite corners'
-  // offsets are each other's negations, and in IEEE arithmetic so are their images (products by
-  // -1/2, a difference and a quotient of negated operands round to the negated number): two
-  // quotients, not four, and uv + (-o) is uv - o. Only the sign of a zero image can differ, which
-  // uv + 0 does not show (uv is never -0), and the sign of a NaN's. Written straight into the
-  // fragment: a copy of the offsets through the stack was read 16 bytes at a time over their
-  // 8-byte stores, a load that waits for them to reach the cache.
-  static void set_corner_uv(Fragment& f, Vec2 uv, const Vec2& ju, const Vec2& jv, Real det) {
-    const auto offset = [&](Vec2 d) { return Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det; };
-    if constexpr (std::is_floating_point_v<Real>) {
-      const Vec2 a = offset(kCorners[0]), b = offset(kCorners[1]);  // kCorners[2] = -[1], [3] = -[0]
-      f.corner_uv = {uv + a, uv + b, uv - b, uv - a};
-    } else {
-      for (std::size_t k = 0; k < 4; ++k) f.corner_uv[k] = uv + offset(kCorners[k]);
+  // The corners' parameters uv + J^-1 d for each corner's offset d on screen, in this
+  // arithmetic's numbers, as Fragment::corner_uv() computes them in double (with no area on
+  // screen, every corner is the centre).
+  static void set_corner_uv(Fragment& f, Vec2 uv, const Vec2& ju, const Vec2& jv) {
+    const Real det = ju.x * jv.y - ju.y * jv.x;
+    if (!(abs(det) > 0)) {
+      f.corner_uv = {uv, uv, uv, uv};
+      return;
     }
+    const auto offset = [&](Vec2 d) { return Vec2(jv.y * d.x - jv.x * d.y, ju.x * d.y - ju.y * d.x) / det; };
+    for (std::size_t k = 0; k < 4; ++k) f.corner_uv[k] = uv + offset(kCorners[k]);
   }
+#endif
 
   void emit_leaf(const Piece& piece, const std::array<Vec2, 16>& screen) {
     const CubicBasis half(0.5);

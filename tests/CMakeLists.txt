@@ -47,6 +47,7 @@ add_executable(fb76_tests
   renderer/fp11_float_test.cpp
   renderer/huge_pages_test.cpp
   renderer/hostile_geometry_test.cpp
+  renderer/fragment_test.cpp
   renderer/lighting_test.cpp
   renderer/net_projection_test.cpp
   renderer/piece_shape_test.cpp

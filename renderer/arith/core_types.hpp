@@ -28,7 +28,7 @@ struct FragmentOf {
   R u, v;
   R eye_depth;
   std::array<glm::vec<2, R>, 4> corner_uv;
-  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen (fb76::Fragment's first kind)
+  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen (as fb76::Fragment's LeafCorners)
 };
 
 template <class R>

@@ -24,10 +24,9 @@ DepthClip to_mode(const ::fb76::DepthClip& c) { return {Real(c.near), Real(c.far
 ::fb76::Vec2 to_double(const Vec2& v) { return {double(v.x), double(v.y)}; }
 
 ::fb76::Fragment to_double(const Fragment& f) {
-  std::array<::fb76::Vec2, 4> corner_xy;
-  ::fb76::Fragment r{f.x, f.y, double(f.u), double(f.v), double(f.eye_depth), {}, {}};
-  for (std::size_t k = 0; k < 4; ++k) corner_xy[k] = to_double(f.on_screen[k]), r.corner_uv[k] = to_double(f.corner_uv[k]);
-  r.on_screen = corner_xy;
+  ::fb76::Fragment r{f.x, f.y, double(f.u), double(f.v), double(f.eye_depth), {}};
+  ::fb76::LeafCorners& corners = r.shape.emplace<::fb76::LeafCorners>();
+  for (std::size_t k = 0; k < 4; ++k) corners.xy[k] = to_double(f.on_screen[k]), corners.uv[k] = to_double(f.corner_uv[k]);
   return r;
 }
 

@@ -18,28 +18,31 @@ namespace {
 
 // A fragment every byte of which depends on k (corners with a fraction, so no two agree).
 Fragment numbered(int k) {
-  Fragment f{k, -k, 0.25 + k, 0.5 - k, 1e-3 * k, {}, {}};
-  std::array<Vec2, 4> corner_xy;
-  for (int c = 0; c < 4; ++c) {
-    corner_xy[c] = Vec2(k + 0.125 * c, k - 0.0625 * c);
-    f.corner_uv[c] = Vec2(1.0 / (k + c + 1), -1.0 / (k + c + 2));
+  Fragment f{k, -k, 0.25 + k, 0.5 - k, 1e-3 * k, {}};
+  // Two fragments in three a scanned centre's (a frame on screen, and its pixel's corners), the
+  // others a leaf's own corners.
+  if (k % 3 != 0) {
+    f.shape = ScannedCentre{ScreenFrame{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec3(0.25, k, -3.0 / k)},
+                            Vec2(1.0 / (k + 3), 0.125 * k), Vec2(-0.0625 * k, 2.0 / (k + 5))};
+    return f;
   }
-  // Two fragments in three with a frame on screen (and their pixel's corners), the others their
-  // own corners.
-  if (k % 3 != 0) f.on_screen = ScreenFrame{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec3(0.25, k, -3.0 / k)};
-  else f.on_screen = corner_xy;
+  LeafCorners& corners = f.shape.emplace<LeafCorners>();
+  for (int c = 0; c < 4; ++c) {
+    corners.xy[c] = Vec2(k + 0.125 * c, k - 0.0625 * c);
+    corners.uv[c] = Vec2(1.0 / (k + c + 1), -1.0 / (k + c + 2));
+  }
   return f;
 }
 
 // Every field the same, bit for bit (the bytes between them, the padding after the kind of
-// on_screen, are not compared: a copy need not keep them).
+// shape, are not compared: a copy need not keep them).
 template <class T>
 bool same_bytes(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 bool same(const Fragment& a, const Fragment& b) {
   return a.x == b.x && a.y == b.y && same_bytes(a.u, b.u) && same_bytes(a.v, b.v) && same_bytes(a.eye_depth, b.eye_depth) &&
-         same_bytes(a.corner_uv, b.corner_uv) && same_bytes(a.corner_xy(), b.corner_xy()) &&
+         same_bytes(a.corner_uv(), b.corner_uv()) && same_bytes(a.corner_xy(), b.corner_xy()) &&
          (a.frame() == nullptr) == (b.frame() == nullptr) && (!a.frame() || same_bytes(*a.frame(), *b.frame()));
 }
 

@@ -32,7 +32,7 @@ bool same_bits(const Fragment& a, const Fragment& b) {
   if (a.x != b.x || a.y != b.y || bits(a.u) != bits(b.u) || bits(a.v) != bits(b.v)) return false;
   if (bits(a.eye_depth) != bits(b.eye_depth)) return false;
   for (std::size_t k = 0; k < 4; ++k)
-    if (!same_vec(a.corner_xy()[k], b.corner_xy()[k]) || !same_vec(a.corner_uv[k], b.corner_uv[k])) return false;
+    if (!same_vec(a.corner_xy()[k], b.corner_xy()[k]) || !same_vec(a.corner_uv()[k], b.corner_uv()[k])) return false;
   if ((a.frame() == nullptr) != (b.frame() == nullptr)) return false;
   if (const ScreenFrame* f = a.frame()) {
     const ScreenFrame& g = *b.frame();

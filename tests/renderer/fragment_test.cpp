@@ -1,0 +1,65 @@
+// A fragment's corners (renderer/fragment.hpp): a leaf's are its own; a scanned centre's are its
+// pixel's on screen, at the parameters its derivatives give them, which map back onto the
+// pixel's corners, and with no area on screen every one is the centre.
+#include "renderer/fragment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace fb76 {
+namespace {
+
+Fragment scanned(Vec2 uv, Vec2 ju, Vec2 jv) {
+  Fragment f{7, 9, uv.x, uv.y, 3.5, {}};
+  f.shape = ScannedCentre{ScreenFrame{Vec3(1), Vec3(2), Vec3(3)}, ju, jv};
+  return f;
+}
+
+TEST(Fragment, ScannedCornersMapOntoThePixelsCorners) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<Real> unit(0, 1), slope(-300, 300);
+  for (int k = 0; k < 1000; ++k) {
+    const Vec2 uv(unit(rng), unit(rng)), ju(slope(rng), slope(rng)), jv(slope(rng), slope(rng));
+    const Fragment f = scanned(uv, ju, jv);
+    const std::array<Vec2, 4> xy = f.corner_xy(), corners = f.corner_uv();
+    ASSERT_TRUE(f.scanned());
+    for (int c = 0; c < 4; ++c) {
+      ASSERT_EQ(xy[c], Vec2(7.5, 9.5) + kPixelCorners[c]);
+      // J (corner - uv) is the corner's offset on screen, to the rounding of J's inverse.
+      const Vec2 d = corners[c] - uv;
+      const Vec2 on_screen = ju * d.x + jv * d.y;
+      const Real scale = 1 + (std::abs(ju.x) + std::abs(ju.y) + std::abs(jv.x) + std::abs(jv.y)) * 1e-2;
+      ASSERT_NEAR(on_screen.x, kPixelCorners[c].x, 1e-9 * scale) << k;
+      ASSERT_NEAR(on_screen.y, kPixelCorners[c].y, 1e-9 * scale) << k;
+    }
+    // Opposite corners lie opposite about the centre (each offset from uv rounded once, in
+    // numbers under 1).
+    for (int axis = 0; axis < 2; ++axis) {
+      ASSERT_NEAR(corners[0][axis] - uv[axis], uv[axis] - corners[3][axis], 4e-16) << k;
+      ASSERT_NEAR(corners[1][axis] - uv[axis], uv[axis] - corners[2][axis], 4e-16) << k;
+    }
+  }
+}
+
+TEST(Fragment, ScannedCornersWithNoAreaAreTheCentre) {
+  const Vec2 uv(0.25, 0.75);
+  for (const auto& [ju, jv] : {std::pair{Vec2(0), Vec2(0)}, std::pair{Vec2(2, 4), Vec2(1, 2)}}) {
+    const Fragment f = scanned(uv, ju, jv);
+    for (const Vec2& c : f.corner_uv()) EXPECT_EQ(c, uv);
+  }
+}
+
+TEST(Fragment, ALeafsCornersAreItsOwn) {
+  Fragment f{1, 2, 0.5, 0.5, 1, {}};
+  LeafCorners& own = f.shape.emplace<LeafCorners>();
+  own.xy = {Vec2(1, 2), Vec2(1.5, 2.25), Vec2(0.75, 2.5), Vec2(1.25, 3)};
+  own.uv = {Vec2(0, 0), Vec2(0, 1), Vec2(1, 0), Vec2(1, 1)};
+  EXPECT_FALSE(f.scanned());
+  EXPECT_EQ(f.frame(), nullptr);
+  EXPECT_EQ(f.corner_xy(), own.xy);
+  EXPECT_EQ(f.corner_uv(), own.uv);
+}
+
+}  // namespace
+}  // namespace fb76

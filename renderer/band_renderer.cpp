@@ -20,6 +20,12 @@
 
 namespace fb76 {
 
+// Where a fragment is stored, and its depth word: what its depth test reads of it.
+struct Placement {
+  int x, y;
+  DepthWord depth;
+};
+
 namespace {
 
 // The depth word of an eye depth (two differences, the division and the scale, then the word's
@@ -40,28 +46,29 @@ class FragmentStore {
   DepthWord depth_of(const Fragment& f) const { return scene_.depth.encode(f.eye_depth); }
 
   void store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f) {
-    store(index, patch, f, depth_of(f), nullptr);
+    store(index, patch, f, Placement{f.x, f.y, depth_of(f)}, nullptr);
   }
 
-  // The same with the depth word found already and, when `shaded` is given, the fragment's
-  // shading made ahead (used only if the test passes). True when the fragment was stored.
-  bool store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f, DepthWord depth,
+  // The same with the fragment's pixel and depth word found already (`at`: the fragment itself
+  // is read only to be shaded here, or for the hooks) and, when `shaded` is given, its shading
+  // made ahead (used only if the test passes). True when the fragment was stored.
+  bool store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f, const Placement& at,
              const Shaded* shaded) {
     ++stats_.fragments;
     stats_.shading += kDepthWordOps;
-    const int line = f.y - first_line_;
-    const DepthWord held = DepthWord::from_bits(port_.read_depth(f.x, line));
+    const int line = at.y - first_line_;
+    const DepthWord held = DepthWord::from_bits(port_.read_depth(at.x, line));
     ++stats_.renderer_words.word_reads;
-    if (!(depth < held)) {
+    if (!(at.depth < held)) {
       ++stats_.depth_test_failures;
       return false;
     }
     const Shaded s = shaded ? *shaded : shader_.shade(patch, f, stats_);
-    port_.write_depth(f.x, line, depth.bits());
-    port_.write_intensity(f.x, line, s.intensity.bits());
+    port_.write_depth(at.x, line, at.depth.bits());
+    port_.write_intensity(at.x, line, s.intensity.bits());
     stats_.renderer_words.word_writes += 2;
     if (hooks_.after_store)
-      hooks_.after_store(StoredFragment{f.x, f.y, index, f.u, f.v, s.normal, f.eye_depth, depth, s.intensity});
+      hooks_.after_store(StoredFragment{f.x, f.y, index, f.u, f.v, s.normal, f.eye_depth, at.depth, s.intensity});
     return true;
   }
 
@@ -239,13 +246,21 @@ struct BandPatches::Work {
   SubdivisionCounts counts;
   Fp11Errors errors;
   FragmentList fragments;  // written past the cache, published when made; its blocks the pool's
+  // Each fragment's pixel and depth word, in order: all that its forecast and its depth test
+  // read, a fourteenth of the fragment, so that the storing thread reads the fragments only to
+  // shade them (2026-12-24: the forecast waited for the memory at most fragments).
+  std::vector<Placement> placements;
   std::vector<Leaf> leaves;
 
   // Ready to be made again (renderer/ordered_work.hpp): the fragments' blocks go back to their
-  // pool, the leaves' room is kept.
+  // pool, the placements' and the leaves' room is kept.
   void reset() {
     max_visits = 0, counts = {}, errors = {};
-    fragments.clear(), leaves.clear();
+    fragments.clear(), placements.clear(), leaves.clear();
+  }
+  void add(const Fragment& f, const DepthMapping& depth) {
+    fragments.push_back(f);
+    placements.push_back({f.x, f.y, depth.encode(f.eye_depth)});
   }
 
   // The same work as a subdivision with `max_visits` would make: one that stopped short of its
@@ -258,14 +273,15 @@ struct BandPatches::Work {
 
 void BandPatches::record(const ScreenPatchEntry& patch, Work& work) const {
   const FragmentList::Publisher published(work.fragments);
-  subdivide(patch, work.max_visits, work.counts, work.errors, [&work](const Fragment& f) { work.fragments.push_back(f); },
+  subdivide(patch, work.max_visits, work.counts, work.errors,
+            [&work, this](const Fragment& f) { work.add(f, scene_.depth); },
             [&work](const Leaf& leaf) { work.leaves.push_back(leaf); });
 }
 
 void BandPatches::record(const SubdivisionPart& part, Work& work) const {
   const FragmentList::Publisher published(work.fragments);
   subdivide_part(part, window_, clip_, work.max_visits, work.counts,
-                 [&work](const Fragment& f) { work.fragments.push_back(f); }, scene_.scene.subdivision);
+                 [&work, this](const Fragment& f) { work.add(f, scene_.depth); }, scene_.scene.subdivision);
 }
 
 namespace {
@@ -329,10 +345,9 @@ struct BandPatches::Ahead {
       return v;
     }
   };
-  // Of each fragment of the band, in scene order: its depth word, and the slot of its shading
-  // or kNotShaded (forecast to fail its test).
+  // Of each fragment of the band, in scene order: the slot of its shading or kNotShaded
+  // (forecast to fail its test).
   struct Pending {
-    DepthWord depth;
     std::uint32_t slot;
   };
   struct ToShade {
@@ -365,23 +380,17 @@ void BandPatches::forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Wo
     return &ahead.forecast[static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(width) + x];
   };
   if (!work.fragments.published()) throw std::logic_error("BandPatches::forecast: a work's fragments were not published");
-  // The fragments were written past the cache by another thread: each is asked for kPrefetch
-  // fragments ahead of its use, else the loop waits for the memory at every one (2026-12-24:
-  // half of the forecast's time was that wait).
-  constexpr int kPrefetch = 32;
-  auto next = work.fragments.begin();
-  for (int k = 0; k < kPrefetch && next != work.fragments.end(); ++k) ++next;
-  for (const Fragment& f : work.fragments) {
-    if (next != work.fragments.end()) __builtin_prefetch(&*next), ++next;
-    const DepthWord depth = stores_->store.depth_of(f);
-    std::uint16_t* h = held(f.x, f.y);
+  auto fragment = work.fragments.begin();
+  for (const Placement& at : work.placements) {
+    std::uint16_t* h = held(at.x, at.y);
     std::uint32_t slot = Ahead::kNotShaded;
-    if (h && depth < DepthWord::from_bits(*h)) {
-      *h = depth.bits();
+    if (h && at.depth < DepthWord::from_bits(*h)) {
+      *h = at.depth.bits();
       slot = static_cast<std::uint32_t>(ahead.to_shade.size());
-      ahead.to_shade.push_back({&f, &patch});
+      ahead.to_shade.push_back({&*fragment, &patch});
     }
-    ahead.pending.push_back({depth, slot});
+    ahead.pending.push_back({slot});
+    ++fragment;
   }
   for (const Leaf& leaf : work.leaves)
     if (std::uint16_t* h = held(leaf.x, leaf.y)) *h = stores_->catmull.depth_after(leaf, *h);
@@ -461,11 +470,12 @@ void BandPatches::store_work(Ahead& ahead, std::size_t index, const ScreenPatchE
                              std::size_t& next) {
   stats_.subdivision += work.counts;
   stats_.arithmetic += work.errors;
+  auto placement = work.placements.begin();
   for (const Fragment& fragment : work.fragments) {
     const Ahead::Pending& f = ahead.pending[next++];
     const bool ahead_of_time = f.slot != Ahead::kNotShaded;
-    const bool stored =
-        stores_->store.store(index, patch, fragment, f.depth, ahead_of_time ? &ahead.shaded[f.slot] : nullptr);
+    const bool stored = stores_->store.store(index, patch, fragment, *placement++,
+                                             ahead_of_time ? &ahead.shaded[f.slot] : nullptr);
     if (!ahead_of_time) continue;
     const std::size_t chunk = f.slot / Ahead::kChunk;
     ahead.stored[f.slot] = stored;

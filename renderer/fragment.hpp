@@ -1,10 +1,11 @@
 // What a subdivision hands the shading for each pixel centre it covers (renderer/subdivision.hpp):
 // the pixel, the surface point's parameters and eye depth, and the corners of its footprint: a
-// leaf's own, or for a scanned centre its pixel's, with the surface point on screen.
+// leaf's own, or for a scanned centre its pixel's, with the surface's frame in the world.
 #pragma once
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <variant>
 
 #include "renderer/float_ops.hpp"
@@ -12,15 +13,10 @@
 
 namespace fb76 {
 
-// A surface point as a scanned piece's Newton leaves it: the net's homogeneous (X, Y, E) at the
-// solution, and their derivatives along the piece's parameters s and t (along u and v, each
-// scaled by the piece's size, which no direction sees). The projection maps them back to the
-// world's point and normal (renderer/world_frame.hpp), so the shading need not evaluate the
-// patch at the point again. (At Newton's last point, which the fragment's (u, v) clamp into the
-// piece's square: they differ by no more than Newton's goal of 10^-9 pixel.)
-struct ScreenFrame {
-  Vec3 point, along_s, along_t;
-};
+// How far a scanned centre's frame in the world went (renderer/world_frame.hpp): not tried (no
+// map to the world was given), refused for a short tangent, refused as degenerate (the shading
+// then evaluates the patch), or given.
+enum class FrameEnd : std::uint8_t { none, short_tangent, degenerate, given };
 
 // The offsets of a pixel's corners from its centre, in a fragment's order of corners.
 inline constexpr std::array<Vec2, 4> kPixelCorners = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),
@@ -31,13 +27,15 @@ struct LeafCorners {
   std::array<Vec2, 4> xy, uv;
 };
 
-// A scanned centre: its surface point on screen, and the screen's derivatives per unit of u and of
-// v there, which give its pixel's corners their (u, v) (a first-order guess) when a texture or a
-// reflection asks for them (Fragment::corner_uv()): most fragments are shaded without, or not at
-// all.
+// A scanned centre: the world's point and unit normal there, as Newton's lanes found them from
+// the surface's point and tangents on screen (where frame_end is given), and the screen's
+// derivatives per unit of u and of v, which give its pixel's corners their (u, v) (a first-order
+// guess) when a texture or a reflection asks for them (Fragment::corner_uv()): most fragments
+// are shaded without, or not at all.
 struct ScannedCentre {
-  ScreenFrame frame;
+  Vec3 position, normal;
   Vec2 ju, jv;
+  FrameEnd frame_end;
 };
 
 struct alignas(16) Fragment {
@@ -79,10 +77,7 @@ struct alignas(16) Fragment {
   static constexpr FloatOps kCornerUvOps = FloatOps{.add = 1, .mul = 2} + 4 * FloatOps{.add = 6, .mul = 4, .div = 2};
 
   bool scanned() const { return std::holds_alternative<ScannedCentre>(shape); }
-  const ScreenFrame* frame() const {
-    const auto* c = std::get_if<ScannedCentre>(&shape);
-    return c ? &c->frame : nullptr;
-  }
+  const ScannedCentre* centre() const { return std::get_if<ScannedCentre>(&shape); }
 };
 
 }  // namespace fb76

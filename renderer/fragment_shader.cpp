@@ -14,8 +14,13 @@ FloatOps to_viewer_ops(const ScreenProjection& projection) {
 }
 
 bool FragmentShader::from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const {
-  const ScreenFrame* on_screen = f.frame();
-  return on_screen && world_frames_.at(*on_screen, out, tally.shading);
+  const ScannedCentre* c = f.centre();
+  if (!c) return false;
+  // Computed with the others of its piece in Newton's lanes, counted here as shaded.
+  tally.shading += WorldFrames::ops_to(c->frame_end);
+  if (c->frame_end != FrameEnd::given) return false;
+  out.position = c->position, out.normal = c->normal;
+  return true;
 }
 
 Shaded FragmentShader::shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const {

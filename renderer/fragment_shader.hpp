@@ -40,7 +40,7 @@ struct Shaded {
 
 class FragmentShader {
  public:
-  explicit FragmentShader(const ScreenScene& scene) : scene_(scene), world_frames_(scene.projection) {}
+  explicit FragmentShader(const ScreenScene& scene) : scene_(scene) {}
 
   // Counts into `tally` the fields add_shading() moves.
   Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
@@ -67,7 +67,6 @@ class FragmentShader {
                  RenderStats& stats) const;
 
   const ScreenScene& scene_;
-  WorldFrames world_frames_;
 };
 
 // What FragmentShader::shade counts, from one stats into another.

@@ -93,7 +93,9 @@ inline Lanes select(Mask m, Lanes a, Lanes b) {
 // The square root lane by lane, correctly rounded, as std::sqrt's.
 inline Lanes sqrt(Lanes x) {
 #if defined(__AVX512F__) && FB76_LANE_WIDTH == 8
-  return reinterpret_cast<Lanes>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(x)));
+  // Zero-masked with every lane kept: GCC 12's unmasked form merges into an undefined vector,
+  // which -Wmaybe-uninitialized reports.
+  return reinterpret_cast<Lanes>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x)));
 #elif defined(__AVX__) && FB76_LANE_WIDTH == 4
   return __builtin_ia32_sqrtpd256(x);
 #elif defined(__SSE2__) && FB76_LANE_WIDTH == 2

@@ -121,6 +121,43 @@ class BernsteinLanes {
   Lanes bs_[4], dbs_[4], bt_[4], dbt_[4];
 };
 
+// A scanned centre's frame in the world (WorldFrames::at, lane by lane and in its order of
+// operations: glm's dot products (x + y) + z, its 3 x 3 products a row at a time, its cross
+// product).
+struct LaneVec {
+  Lanes x, y, z;
+};
+
+Lanes dot(const LaneVec& a, const LaneVec& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+
+LaneVec times(const double (&m)[3][3], const LaneVec& v) {
+  return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z, m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+          m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+}
+
+LaneVec cross(const LaneVec& a, const LaneVec& b) {
+  return {a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
+}
+
+struct LaneFrame {
+  LaneVec position, normal;
+  Mask end;  // 1 a short tangent, 2 degenerate, 3 given (FrameEnd's numbers)
+};
+
+LaneFrame world_frame(const WorldMapIn& w, const LaneVec& point, const LaneVec& along_s, const LaneVec& along_t) {
+  const Lanes floor = w.tangent_floor * w.tangent_floor * dot(point, point);
+  const Mask tangents = (dot(along_s, along_s) > floor) & (dot(along_t, along_t) > floor);
+  const LaneVec du = times(w.m, along_s), dv = times(w.m, along_t);
+  const LaneVec n = cross(dv, du);
+  const Lanes len2 = dot(n, n);
+  const Mask given = tangents & (len2 > w.degenerate * (dot(du, du) * dot(dv, dv))) & (len2 > 0.0);
+  const LaneVec position =
+      times(w.m, LaneVec{point.x - w.offset[0], point.y - w.offset[1], point.z - w.offset[2]});
+  const Lanes scale = 1.0 / sqrt(len2);
+  const Mask one = Mask{} + 1;
+  return {position, {n.x * scale, n.y * scale, n.z * scale}, one + (tangents & one) + (given & one)};
+}
+
 Mask in_square(Lanes s, Lanes t, double margin) {
   return (s >= -margin) & (s <= 1 + margin) & (t >= -margin) & (t <= 1 + margin);
 }
@@ -220,6 +257,12 @@ class LaneGroup {
       store(out.x + c, last_x_), store(out.y + c, last_y_);
       store(out.x_s + c, qs.x), store(out.y_s + c, qs.y), store(out.e_s + c, e.e_s);
       store(out.x_t + c, qt.x), store(out.y_t + c, qt.y), store(out.e_t + c, e.e_t);
+      if (in_->world) {
+        const LaneFrame f = world_frame(in_->map, {last_x_, last_y_, e.e}, {qs.x, qs.y, e.e_s}, {qt.x, qt.y, e.e_t});
+        store(out.px + c, f.position.x), store(out.py + c, f.position.y), store(out.pz + c, f.position.z);
+        store(out.nx + c, f.normal.x), store(out.ny + c, f.normal.y), store(out.nz + c, f.normal.z);
+        __builtin_memcpy(out.frame_end + c, &f.end, sizeof f.end);
+      }
     }
   }
 

@@ -28,9 +28,21 @@ inline constexpr int kNewtonBatch = 32;
 inline constexpr double kStepNearPiece = 3;
 inline constexpr double kStepInPiece = 0.5;
 
+// The world from the screen, p = M^-1 ((X, Y, E) - a) (renderer/world_frame.hpp), and its
+// tests' bounds: where a scanned piece's lanes have it, each lane maps its surface point and
+// tangents to the world's point and unit normal, as WorldFrames::at does, operation for
+// operation.
+struct WorldMapIn {
+  double m[3][3];  // M^-1, column-major: m[column][row]
+  double offset[3];  // a
+  double tangent_floor, degenerate;  // WorldFrames::kTangentFloor, kDegenerate
+};
+
 struct NewtonLanesIn {
   // The piece's net in the power basis of its square: a[4i + j] = (X, Y, E, W) of s^i t^j.
   double a[16][4];
+  bool world = false;  // whether `map` is given
+  WorldMapIn map;
   double converged;  // Newton's goal on screen, in pixels
   int max_steps;
   int n;  // centres, at most kNewtonBatch
@@ -65,12 +77,18 @@ struct NewtonLanesOut {
   // ... and the eye depth (E) where each stopped (0 for the leaves).
   double depth[kNewtonBatch];
   // ... and there the net's X and Y (with E, its homogeneous point) and the derivatives of X, Y
-  // and E along s and along t: the surface's point and tangents on screen, which the shading
-  // maps back to the world (renderer/world_frame.hpp) rather than evaluating the patch again
-  // (of a scanned piece's centres only).
+  // and E along s and along t: the surface's point and tangents on screen (of a scanned piece's
+  // centres only).
   double x[kNewtonBatch], y[kNewtonBatch];
   double x_s[kNewtonBatch], y_s[kNewtonBatch], e_s[kNewtonBatch];
   double x_t[kNewtonBatch], y_t[kNewtonBatch], e_t[kNewtonBatch];
+  // ... and, where the world map is given, the world's point and unit normal there, which the
+  // shading takes rather than evaluating the patch again, and how far the frame went (a
+  // FrameEnd: 1 a short tangent, 2 degenerate, 3 given; only where given are the point and
+  // normal numbers to read).
+  double px[kNewtonBatch], py[kNewtonBatch], pz[kNewtonBatch];
+  double nx[kNewtonBatch], ny[kNewtonBatch], nz[kNewtonBatch];
+  std::int64_t frame_end[kNewtonBatch];
   // Of all the centres, as solve_centre counts them: points evaluated, residuals taken, steps
   // derived, updates made, second square tests.
   std::uint64_t points, residuals, derivations, updates, near_tests;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "renderer/world_frame.hpp"
+
 namespace fb76 {
 
 DepthMapping tight_depth_range(const Scene& scene, const ScreenProjection& projection) {
@@ -43,7 +45,8 @@ ScreenScene::ScreenScene(const Scene& scene_, int width_, int height_, const Dep
       depth_range(range), depth(depth_range.mapping) {}
 
 DepthClip ScreenScene::clip() const {
-  return {depth.near, depth.far, projection.projection() == Projection::perspective};
+  return {depth.near, depth.far, projection.projection() == Projection::perspective, true,
+          WorldFrames(projection).lanes_map()};
 }
 
 }  // namespace fb76

@@ -471,7 +471,7 @@ struct ScanAnswer {
   ScreenJacobian jacobian;
   Vec2 down;  // the step in (s, t) for a pixel down on screen, about the solution; (0, 0) if unknown
 #ifndef FB76_ARITH
-  ScreenFrame frame;  // where the lanes solved it
+  ScannedCentre centre;  // its frame in the world, as the lanes found it (its ju and jv unset)
 #endif
 };
 
@@ -513,10 +513,11 @@ Solve lane_end(const NewtonLanesOut& o, int k, Vec2& at, Vec2& st, FloatOps& tal
 // the answers and counts are solve_one_by_one's, each settled here as solve_centre settles its.
 class ScanLanes {
  public:
-  explicit ScanLanes(const PowerNet& net) {
+  ScanLanes(const PowerNet& net, const DepthClip& clip) {
     for (int k = 0; k < 16; ++k)
       for (int c = 0; c < 4; ++c) in_.a[k][c] = net.coefficients()[k][c];
     in_.converged = kConverged, in_.max_steps = kNewtonSteps;
+    in_.world = clip.world, in_.map = clip.map;
   }
   void solve(const ScanStart* centres, int n, ScanAnswer* out, SubdivisionCounts& counts) {
     in_.n = n;
@@ -535,8 +536,8 @@ class ScanLanes {
       a.answer.eye_depth = o.depth[k];  // E of the net at `at`, by point()'s sums
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
       a.down = Vec2(o.down_s[k], o.down_t[k]);
-      a.frame = ScreenFrame{Vec3(o.x[k], o.y[k], o.depth[k]), Vec3(o.x_s[k], o.y_s[k], o.e_s[k]),
-                            Vec3(o.x_t[k], o.y_t[k], o.e_t[k])};
+      a.centre.frame_end = in_.world ? FrameEnd(o.frame_end[k]) : FrameEnd::none;
+      a.centre.position = Vec3(o.px[k], o.py[k], o.pz[k]), a.centre.normal = Vec3(o.nx[k], o.ny[k], o.nz[k]);
     }
     counts.ops += tally;
   }
@@ -548,7 +549,7 @@ class ScanLanes {
 // Elsewhere one centre at a time.
 class ScanLanes {
  public:
-  explicit ScanLanes(PowerNet& net) : net_(net) {}
+  ScanLanes(PowerNet& net, const DepthClip&) : net_(net) {}
   void solve(const ScanStart* centres, int n, ScanAnswer* out, SubdivisionCounts& counts) {
     solve_one_by_one(net_, centres, n, out, counts);
   }
@@ -1103,7 +1104,7 @@ class Subdivider {
                    PowerNet::kConversionOps;
     const AffineStart affine(screen);
     PowerNet net(piece.net);
-    ScanLanes lanes(net);
+    ScanLanes lanes(net, clip_);
     // Solved kNewtonBatch centres at a time, then emitted in scan order (after the leaves still
     // waiting for their lanes, emit_in_turn).
     std::array<ScanStart, kNewtonBatch> batch;
@@ -1170,7 +1171,8 @@ class Subdivider {
     Fragment f;
     f.x = x, f.y = y, f.u = uv.x, f.v = uv.y, f.eye_depth = a.eye_depth;
     ScannedCentre& centre = f.shape.emplace<ScannedCentre>();
-    centre.frame = scanned.frame, centre.ju = ju, centre.jv = jv;
+    centre.position = scanned.centre.position, centre.normal = scanned.centre.normal;
+    centre.frame_end = scanned.centre.frame_end, centre.ju = ju, centre.jv = jv;
 #else
     counts_.ops += ::fb76::Fragment::kCornerUvOps;
     Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};

@@ -18,6 +18,7 @@
 
 #include "renderer/float_ops.hpp"
 #include "renderer/fragment.hpp"
+#include "renderer/newton_lanes.hpp"
 #include "renderer/real.hpp"
 #include "renderer/subdivision_end.hpp"
 #include "renderer/work_bound.hpp"
@@ -38,6 +39,10 @@ struct PixelWindow {
 struct DepthClip {
   Real near, far;
   bool perspective;  // W = E; otherwise W = 1
+  // And, where given, the map from the screen back to the world: a scanned centre then brings
+  // its world point and normal (in double precision; renderer/world_frame.hpp).
+  bool world = false;
+  WorldMapIn map{};
 };
 
 struct SubdivisionCounts {

@@ -154,15 +154,15 @@ TEST(DirectScan, CoversTheSameCentresAsThePixelSubdivisionOnRandomPatches) {
   EXPECT_GT(scanned_counts.leaves, 100u);     // and some of it at folds or silhouettes
 }
 
-// A scanned centre brings the surface's point and tangents on screen from its Newton, and they
-// give the world patch's frame at its (u, v) to rounding; the subdivision to pixels brings none
-// (the 1976 program evaluated the patch at each fragment). Measured (2026-12-24), the plain
+// A scanned centre brings the world's point and normal, which its Newton's lanes map back from
+// the surface's point and tangents on screen, and they are the world patch's frame at its
+// (u, v) to rounding; the subdivision to pixels brings none (the 1976 program evaluated the
+// patch at each fragment), and a clip without the map to the world none either. Measured (2026-12-24), the plain
 // teapot: the position 3.2e-15 of the teapot's size, the normal 2.5e-11 degrees at most (the
 // piece's net is the patch's split many times over); seen orthographically, 3.3e-15 and
 // 2.4e-11. The bounds are about ten times those.
 void expect_frames_from_the_screen(const Scene& scene) {
   const ScreenScene screen(scene, 512, 512);
-  const WorldFrames frames(screen.projection);
   const PixelWindow window{0, 512, 0, 512};
   for (const SubdivisionEnd end : {SubdivisionEnd::scan, SubdivisionEnd::pixel}) {
     SCOPED_TRACE(subdivision_end_name(end));
@@ -172,11 +172,11 @@ void expect_frames_from_the_screen(const Scene& scene) {
     for (const ScreenPatchEntry& patch : screen.patches)
       subdivide(patch.screen, window, screen.clip(), default_visits(window), counts,
                 [&](const Fragment& f) {
-                  if (!f.frame()) return void(++unframed);
+                  const ScannedCentre* c = f.centre();
+                  if (!c) return void(++unframed);
                   ++framed;
-                  FloatOps tally;
-                  BezierPatch::Frame got;
-                  if (!frames.at(*f.frame(), got, tally)) return void(++refused);
+                  if (c->frame_end != FrameEnd::given) return void(++refused);
+                  const BezierPatch::Frame got{c->position, c->normal};
                   const BezierPatch::Frame want = patch.world->frame(f.u, f.v);
                   position = std::max(position, glm::length(got.position - want.position) / 3.0);
                   normal = std::max(normal, std::atan2(glm::length(glm::cross(got.normal, want.normal)),
@@ -196,6 +196,18 @@ void expect_frames_from_the_screen(const Scene& scene) {
     EXPECT_LT(position, 3e-14);
     EXPECT_LT(normal, 2.5e-10);
   }
+  DepthClip without = screen.clip();
+  without.world = false;
+  int tried = 0, scanned = 0;
+  SubdivisionCounts counts;
+  for (const ScreenPatchEntry& patch : screen.patches)
+    subdivide(patch.screen, window, without, default_visits(window), counts,
+              [&](const Fragment& f) {
+                if (const ScannedCentre* c = f.centre()) ++scanned, tried += c->frame_end != FrameEnd::none;
+              },
+              SubdivisionEnd::scan);
+  EXPECT_GT(scanned, 20000);
+  EXPECT_EQ(tried, 0);
 }
 
 // In perspective E is W; in the orthographic projection W is 1 and the slopes of E are sums of

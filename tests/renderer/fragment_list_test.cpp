@@ -22,8 +22,8 @@ Fragment numbered(int k) {
   // Two fragments in three a scanned centre's (a frame on screen, and its pixel's corners), the
   // others a leaf's own corners.
   if (k % 3 != 0) {
-    f.shape = ScannedCentre{ScreenFrame{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec3(0.25, k, -3.0 / k)},
-                            Vec2(1.0 / (k + 3), 0.125 * k), Vec2(-0.0625 * k, 2.0 / (k + 5))};
+    f.shape = ScannedCentre{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec2(1.0 / (k + 3), 0.125 * k),
+                            Vec2(-0.0625 * k, 2.0 / (k + 5)), FrameEnd(k % 4)};
     return f;
   }
   LeafCorners& corners = f.shape.emplace<LeafCorners>();
@@ -43,7 +43,10 @@ bool same_bytes(const T& a, const T& b) {
 bool same(const Fragment& a, const Fragment& b) {
   return a.x == b.x && a.y == b.y && same_bytes(a.u, b.u) && same_bytes(a.v, b.v) && same_bytes(a.eye_depth, b.eye_depth) &&
          same_bytes(a.corner_uv(), b.corner_uv()) && same_bytes(a.corner_xy(), b.corner_xy()) &&
-         (a.frame() == nullptr) == (b.frame() == nullptr) && (!a.frame() || same_bytes(*a.frame(), *b.frame()));
+         (a.centre() == nullptr) == (b.centre() == nullptr) &&
+         (!a.centre() || (same_bytes(a.centre()->position, b.centre()->position) &&
+                          same_bytes(a.centre()->normal, b.centre()->normal) && same_bytes(a.centre()->ju, b.centre()->ju) &&
+                          same_bytes(a.centre()->jv, b.centre()->jv) && a.centre()->frame_end == b.centre()->frame_end));
 }
 
 // Whether the list holds numbered(first) .. numbered(first + n - 1), bit for bit.

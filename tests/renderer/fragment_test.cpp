@@ -12,7 +12,7 @@ namespace {
 
 Fragment scanned(Vec2 uv, Vec2 ju, Vec2 jv) {
   Fragment f{7, 9, uv.x, uv.y, 3.5, {}};
-  f.shape = ScannedCentre{ScreenFrame{Vec3(1), Vec3(2), Vec3(3)}, ju, jv};
+  f.shape = ScannedCentre{Vec3(1), Vec3(0, 0, 1), ju, jv, FrameEnd::given};
   return f;
 }
 
@@ -56,7 +56,7 @@ TEST(Fragment, ALeafsCornersAreItsOwn) {
   own.xy = {Vec2(1, 2), Vec2(1.5, 2.25), Vec2(0.75, 2.5), Vec2(1.25, 3)};
   own.uv = {Vec2(0, 0), Vec2(0, 1), Vec2(1, 0), Vec2(1, 1)};
   EXPECT_FALSE(f.scanned());
-  EXPECT_EQ(f.frame(), nullptr);
+  EXPECT_EQ(f.centre(), nullptr);
   EXPECT_EQ(f.corner_xy(), own.xy);
   EXPECT_EQ(f.corner_uv(), own.uv);
 }

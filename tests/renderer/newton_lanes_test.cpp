@@ -4,6 +4,7 @@
 // goal (evaluated here apart, in plain double).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -12,11 +13,18 @@
 
 #include "renderer/lane_builds.hpp"
 #include "renderer/newton_lanes.hpp"
+#include "renderer/world_frame.hpp"
 
 namespace fb76 {
 namespace {
 
 constexpr double kGoal = 1e-9;
+
+// How the stopped lanes' frames in the world ended, by FrameEnd, over a test.
+std::array<int, 4>& frame_ends() {
+  static std::array<int, 4> ends{};
+  return ends;
+}
 
 // A piece some 6 pixels across near (200, 100), nearly bilinear, under a perspective whose W
 // changes by a few per cent across it, with an eye depth E of its own: its net in the power
@@ -41,6 +49,17 @@ NewtonLanesIn piece(std::mt19937& rng) {
     }
   in.converged = kGoal;
   in.max_steps = 40;
+  // A map back to a world, some invertible 3 x 3 and an offset; its tests' bounds WorldFrames',
+  // or raised so that every tangent is refused as short, or every normal as degenerate.
+  std::uniform_real_distribution<double> entry(-1, 1);
+  const glm::dmat3 m(2 + entry(rng), entry(rng), entry(rng), entry(rng), 2 + entry(rng), entry(rng), entry(rng),
+                     entry(rng), 2 + entry(rng));
+  const WorldFrames frames(m, glm::dvec3(entry(rng), entry(rng), 10 * entry(rng)));
+  in.world = true;
+  in.map = frames.lanes_map();
+  const auto bounds = rng() % 3;
+  if (bounds == 1) in.map.tangent_floor = 1;
+  if (bounds == 2) in.map.degenerate = 1e3;
   return in;
 }
 
@@ -101,9 +120,14 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
       &NewtonLanesOut::ds_y,    &NewtonLanesOut::dt_x,    &NewtonLanesOut::dt_y,     &NewtonLanesOut::at_ds_x,
       &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,  &NewtonLanesOut::down_s,
       &NewtonLanesOut::down_t,  &NewtonLanesOut::depth};
-  if (std::is_same_v<In, NewtonLanesIn>)
+  if (std::is_same_v<In, NewtonLanesIn>) {
     fields.insert(fields.end(), {&NewtonLanesOut::x, &NewtonLanesOut::y, &NewtonLanesOut::x_s, &NewtonLanesOut::y_s,
                                  &NewtonLanesOut::e_s, &NewtonLanesOut::x_t, &NewtonLanesOut::y_t, &NewtonLanesOut::e_t});
+    EXPECT_EQ(a.frame_end[i], b.frame_end[j]);
+    if (a.frame_end[i] == static_cast<std::int64_t>(FrameEnd::given))
+      fields.insert(fields.end(), {&NewtonLanesOut::px, &NewtonLanesOut::py, &NewtonLanesOut::pz, &NewtonLanesOut::nx,
+                                   &NewtonLanesOut::ny, &NewtonLanesOut::nz});
+  }
   for (const auto field : fields) EXPECT_EQ(std::memcmp(&(a.*field)[i], &(b.*field)[j], sizeof(double)), 0) << "bit for bit";
 }
 
@@ -167,6 +191,21 @@ void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut&
     EXPECT_NEAR(along_s[c][k], ds, rounding) << "coordinate " << c;
     EXPECT_NEAR(along_t[c][k], dt, rounding) << "coordinate " << c;
   }
+  // Its frame in the world: WorldFrames::at's on that point and those tangents, bit for bit.
+  std::array<int, 4>& ends = frame_ends();
+  const WorldFrames frames(in.map);
+  BezierPatch::Frame want{};
+  const FrameEnd end = frames.at(ScreenFrame{glm::dvec3(o.x[k], o.y[k], o.depth[k]), glm::dvec3(o.x_s[k], o.y_s[k], o.e_s[k]),
+                                             glm::dvec3(o.x_t[k], o.y_t[k], o.e_t[k])},
+                                 want);
+  ++ends[static_cast<int>(end)];
+  EXPECT_EQ(o.frame_end[k], static_cast<std::int64_t>(end));
+  if (end == FrameEnd::given) {
+    const double got[6] = {o.px[k], o.py[k], o.pz[k], o.nx[k], o.ny[k], o.nz[k]};
+    const double expected[6] = {want.position.x, want.position.y, want.position.z,
+                                want.normal.x,   want.normal.y,   want.normal.z};
+    EXPECT_EQ(std::memcmp(got, expected, sizeof got), 0) << "bit for bit";
+  }
   // The start it gives the centre below: the last step's derivatives take it a pixel down.
   if (o.derivations > 0 && (o.down_s[k] != 0 || o.down_t[k] != 0)) {
     EXPECT_NEAR(o.ds_x[k] * o.down_s[k] + o.dt_x[k] * o.down_t[k], 0, 1e-12);
@@ -213,9 +252,15 @@ void check_width(void (*solve)(const In&, NewtonLanesOut&), In (*make)(std::mt19
     EXPECT_EQ(together.points, alone_points);
     EXPECT_EQ(tally(together), alone_tally);
   }
-  // The centres inside the piece and those beyond it were both met.
+  // The centres inside the piece and those beyond it were both met; and of a piece's stopped
+  // lanes, frames given and refused both ways.
   EXPECT_GT(ends[static_cast<int>(LaneEnd::stopped)], 1000);
   EXPECT_GT(ends[static_cast<int>(LaneEnd::outside)], 100);
+  if (std::is_same_v<In, NewtonLanesIn>) {
+    for (const FrameEnd e : {FrameEnd::short_tangent, FrameEnd::degenerate, FrameEnd::given})
+      EXPECT_GT(frame_ends()[static_cast<int>(e)], 300) << static_cast<int>(e);
+  }
+  frame_ends() = {};
 }
 
 using PieceSolve = void (*)(const NewtonLanesIn&, NewtonLanesOut&);

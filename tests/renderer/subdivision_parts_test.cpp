@@ -33,13 +33,13 @@ bool same_bits(const Fragment& a, const Fragment& b) {
   if (bits(a.eye_depth) != bits(b.eye_depth)) return false;
   for (std::size_t k = 0; k < 4; ++k)
     if (!same_vec(a.corner_xy()[k], b.corner_xy()[k]) || !same_vec(a.corner_uv()[k], b.corner_uv()[k])) return false;
-  if ((a.frame() == nullptr) != (b.frame() == nullptr)) return false;
-  if (const ScreenFrame* f = a.frame()) {
-    const ScreenFrame& g = *b.frame();
+  if ((a.centre() == nullptr) != (b.centre() == nullptr)) return false;
+  if (const ScannedCentre* f = a.centre()) {
+    const ScannedCentre& g = *b.centre();
+    if (f->frame_end != g.frame_end) return false;
     for (int c = 0; c < 3; ++c)
-      if (bits(f->point[c]) != bits(g.point[c]) || bits(f->along_s[c]) != bits(g.along_s[c]) ||
-          bits(f->along_t[c]) != bits(g.along_t[c]))
-        return false;
+      if (bits(f->position[c]) != bits(g.position[c]) || bits(f->normal[c]) != bits(g.normal[c])) return false;
+    if (!same_vec(f->ju, g.ju) || !same_vec(f->jv, g.jv)) return false;
   }
   return true;
 }

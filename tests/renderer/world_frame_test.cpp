@@ -81,13 +81,11 @@ Worst compare_on_the_teapot(Projection projection, int cameras, std::uint32_t se
       const BezierPatch xye = screen_net(view, world);
       for (int n = 0; n < 8; ++n) {
         const Vec2 uv(parameter(rng), parameter(rng));
-        FloatOps tally;
         BezierPatch::Frame got;
-        if (!frames.at(frame_of_piece(xye, uv, pixels(rng), projection), got, tally)) {
+        if (frames.at(frame_of_piece(xye, uv, pixels(rng), projection), got) != FrameEnd::given) {
           ++worst.refused;
           continue;
         }
-        EXPECT_EQ(tally, WorldFrames::kOps);
         const BezierPatch::Frame want = world.frame(uv.x, uv.y);
         worst.position = std::max(worst.position, glm::length(got.position - want.position) / 3.0);  // the teapot is ~3 across
         worst.normal = std::max(worst.normal, degrees_between(got.normal, want.normal));
@@ -135,17 +133,17 @@ TEST(WorldFrames, RefuseTheDegeneratePointsThatFrameSteps) {
       const Vec2 uv(0, j / 8.0);
       const SurfacePoint sp = world.evaluate(uv.x, uv.y);
       const bool collapsed = !(glm::length(glm::cross(sp.dv, sp.du)) > 1e-12 * glm::length(sp.du) * glm::length(sp.dv));
-      FloatOps tally;
       BezierPatch::Frame got{Vec3(7), Vec3(7)};
-      const bool given = frames.at(frame_on_screen(xye, uv, 1), got, tally);
+      const FrameEnd end = frames.at(frame_on_screen(xye, uv, 1), got);
       if (collapsed) {
         ++degenerate;
-        EXPECT_FALSE(given) << "the frame of a collapsed edge was given";
+        EXPECT_NE(end, FrameEnd::given) << "the frame of a collapsed edge was given";
         EXPECT_EQ(got.position, Vec3(7)) << "a refused frame was written";
       }
       const Vec2 inside(0.5, j / 8.0);
-      EXPECT_TRUE(frames.at(frame_on_screen(xye, inside, 1), got, tally));
-      EXPECT_FALSE(frames.at(frame_on_screen(xye, inside, 1e-12), got, tally)) << "tangents at the rounding's size";
+      EXPECT_EQ(frames.at(frame_on_screen(xye, inside, 1), got), FrameEnd::given);
+      EXPECT_EQ(frames.at(frame_on_screen(xye, inside, 1e-12), got), FrameEnd::short_tangent)
+          << "tangents at the rounding's size";
     }
   }
   EXPECT_GT(degenerate, 8) << "no collapsed edge was tried";

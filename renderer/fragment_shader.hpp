@@ -1,6 +1,6 @@
 // The shading of a fragment that is to be stored (Blinn & Newell 1976): the surface point and
-// normal from the world patch (or a scanned centre's from its frame on screen,
-// renderer/world_frame.hpp), the texture filtered over the fragment's footprint, the
+// normal from the world patch (or a scanned centre's own, which its Newton's lanes mapped back
+// from the screen, renderer/world_frame.hpp), the texture filtered over the fragment's footprint, the
 // environment seen in the mirror, the lighting model, the intensity word. It reads only the
 // scene and counts what it computed into the stats it is given, so that the band renderer can
 // shade fragments on several host threads at once (renderer/band_renderer.cpp).
@@ -45,15 +45,16 @@ class FragmentShader {
   // Counts into `tally` the fields add_shading() moves.
   Shaded shade(const ScreenPatchEntry& patch, const Fragment& f, RenderStats& tally) const;
   // The same for n <= kGroup fragments of one patch, into out[0 .. n), the centres' frames that
-  // come from no frame on screen evaluated together (BezierPatch::frames): each as shade() makes
+  // did not come from the screen evaluated together (BezierPatch::frames): each as shade() makes
   // it, with the same counts.
   static constexpr int kGroup = 4;
   void shade(const ScreenPatchEntry& patch, const Fragment* const* fragments, int n, RenderStats& tally,
              Shaded* out) const;
 
  private:
-  // The surface's point and normal at the fragment's centre from its frame on screen, where it
-  // has one that is not degenerate (false: the patch is to be evaluated there).
+  // The surface's point and normal at a scanned centre, as its Newton's lanes gave them (false
+  // where they gave none: the patch is to be evaluated there); counts what the lanes computed
+  // for it.
   bool from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const;
   // The centres' frames of n <= kGroup fragments of one patch.
   std::array<BezierPatch::Frame, kGroup> frames_for(const ScreenPatchEntry& patch, const Fragment* const* fragments,

@@ -1,9 +1,10 @@
 // The lanes of renderer/newton_lanes.hpp, built once a width (FB76_LANE_WIDTH: 2, 4 with AVX2,
 // or 8 with AVX-512; renderer/CMakeLists.txt). Each lane repeats solve_centre
 // (renderer/subdivision.cpp) on PowerNet's or BernsteinNet's sums, operation for operation, and
-// a scanned piece's lane also gives the net's point and slopes where it stopped (its frame on
-// screen): tests/renderer/newton_lanes_test.cpp compares each lane with its centre alone, the
-// point and slopes with the net's direct sums, and the widths with each other.
+// a scanned piece's lane also maps the net's point and slopes where it stopped back to the
+// world, as WorldFrames::at does: tests/renderer/newton_lanes_test.cpp compares each lane with
+// its centre alone, its frame with WorldFrames::at on the net's direct sums, and the widths with
+// each other.
 #include "renderer/newton_lanes.hpp"
 
 #include <type_traits>
@@ -254,9 +255,6 @@ class LaneGroup {
     store(out.at_dt_x + c, at_dt_x), store(out.at_dt_y + c, at_dt_y);
     store(out.down_s + c, down_s), store(out.down_t + c, down_t), store(out.depth + c, depth);
     if constexpr (std::is_same_v<In, NewtonLanesIn>) {
-      store(out.x + c, last_x_), store(out.y + c, last_y_);
-      store(out.x_s + c, qs.x), store(out.y_s + c, qs.y), store(out.e_s + c, e.e_s);
-      store(out.x_t + c, qt.x), store(out.y_t + c, qt.y), store(out.e_t + c, e.e_t);
       if (in_->world) {
         const LaneFrame f = world_frame(in_->map, {last_x_, last_y_, e.e}, {qs.x, qs.y, e.e_s}, {qt.x, qt.y, e.e_t});
         store(out.px + c, f.position.x), store(out.py + c, f.position.y), store(out.pz + c, f.position.z);

@@ -76,14 +76,9 @@ struct NewtonLanesOut {
   double down_s[kNewtonBatch], down_t[kNewtonBatch];
   // ... and the eye depth (E) where each stopped (0 for the leaves).
   double depth[kNewtonBatch];
-  // ... and there the net's X and Y (with E, its homogeneous point) and the derivatives of X, Y
-  // and E along s and along t: the surface's point and tangents on screen (of a scanned piece's
-  // centres only).
-  double x[kNewtonBatch], y[kNewtonBatch];
-  double x_s[kNewtonBatch], y_s[kNewtonBatch], e_s[kNewtonBatch];
-  double x_t[kNewtonBatch], y_t[kNewtonBatch], e_t[kNewtonBatch];
-  // ... and, where the world map is given, the world's point and unit normal there, which the
-  // shading takes rather than evaluating the patch again, and how far the frame went (a
+  // ... and, where the world map is given, the world's point and unit normal there, mapped back
+  // from the net's X, Y and E (its homogeneous point) and their derivatives along s and t, which
+  // the shading takes rather than evaluating the patch again; and how far the frame went (a
   // FrameEnd: 1 a short tangent, 2 degenerate, 3 given; only where given are the point and
   // normal numbers to read).
   double px[kNewtonBatch], py[kNewtonBatch], pz[kNewtonBatch];

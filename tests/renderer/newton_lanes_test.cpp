@@ -1,7 +1,8 @@
 // Newton's lanes (renderer/newton_lanes.hpp), on a scanned piece's power-basis net and on
 // leaves' Bernstein nets: every lane ends where its centre alone ends, with the same counts, at
 // every width; and where a lane says it stopped, the net's point there is the centre to Newton's
-// goal (evaluated here apart, in plain double).
+// goal (evaluated here apart, in plain double), and a scanned piece's lane's frame in the world
+// is WorldFrames::at's on the net there, given or refused alike.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -121,8 +122,6 @@ void expect_same_lane(const NewtonLanesOut& a, int i, const NewtonLanesOut& b, i
       &NewtonLanesOut::at_ds_y, &NewtonLanesOut::at_dt_x, &NewtonLanesOut::at_dt_y,  &NewtonLanesOut::down_s,
       &NewtonLanesOut::down_t,  &NewtonLanesOut::depth};
   if (std::is_same_v<In, NewtonLanesIn>) {
-    fields.insert(fields.end(), {&NewtonLanesOut::x, &NewtonLanesOut::y, &NewtonLanesOut::x_s, &NewtonLanesOut::y_s,
-                                 &NewtonLanesOut::e_s, &NewtonLanesOut::x_t, &NewtonLanesOut::y_t, &NewtonLanesOut::e_t});
     EXPECT_EQ(a.frame_end[i], b.frame_end[j]);
     if (a.frame_end[i] == static_cast<std::int64_t>(FrameEnd::given))
       fields.insert(fields.end(), {&NewtonLanesOut::px, &NewtonLanesOut::py, &NewtonLanesOut::pz, &NewtonLanesOut::nx,
@@ -171,40 +170,28 @@ void expect_footprint_derivatives(const NewtonLanesIn& in, const NewtonLanesOut&
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) q += in.a[4 * i + j][2] * std::pow(o.s[k], i) * std::pow(o.t[k], j);
   EXPECT_NEAR(o.depth[k], q, 1e-12 * (1 + std::abs(q)));
-  // Its homogeneous point and tangents: the net's X and Y there, and the slopes of X, Y and E by
-  // central differences, whose rounding is about 10^-16 of the value over the step: a few 10^-8
-  // for an X of 4000.
-  const auto sum = [&in](int c, double s, double t) {
+  // Its frame in the world: WorldFrames::at's on the net's homogeneous point and tangents there,
+  // summed here directly (the slopes by the power rule), to rounding: the sums' order differs,
+  // over an X of some 4000.
+  const auto sum = [&in](int c, double s, double t, int ds, int dt) {
+    const auto term = [](int i, int d, double x) { return d == 0 ? std::pow(x, i) : i == 0 ? 0.0 : i * std::pow(x, i - 1); };
     double v = 0;
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) v += in.a[4 * i + j][c] * std::pow(s, i) * std::pow(t, j);
+      for (int j = 0; j < 4; ++j) v += in.a[4 * i + j][c] * term(i, ds, s) * term(j, dt, t);
     return v;
   };
-  EXPECT_NEAR(o.x[k], sum(0, o.s[k], o.t[k]), 1e-12 * (1 + std::abs(o.x[k])));
-  EXPECT_NEAR(o.y[k], sum(1, o.s[k], o.t[k]), 1e-12 * (1 + std::abs(o.y[k])));
-  const double* along_s[3] = {o.x_s, o.y_s, o.e_s};
-  const double* along_t[3] = {o.x_t, o.y_t, o.e_t};
-  for (int c = 0; c < 3; ++c) {
-    const double ds = (sum(c, o.s[k] + h, o.t[k]) - sum(c, o.s[k] - h, o.t[k])) / (2 * h);
-    const double dt = (sum(c, o.s[k], o.t[k] + h) - sum(c, o.s[k], o.t[k] - h)) / (2 * h);
-    const double rounding = 1e-15 * (1 + std::abs(sum(c, o.s[k], o.t[k]))) / h;
-    EXPECT_NEAR(along_s[c][k], ds, rounding) << "coordinate " << c;
-    EXPECT_NEAR(along_t[c][k], dt, rounding) << "coordinate " << c;
-  }
-  // Its frame in the world: WorldFrames::at's on that point and those tangents, bit for bit.
-  std::array<int, 4>& ends = frame_ends();
-  const WorldFrames frames(in.map);
+  const double s = o.s[k], t = o.t[k];
+  const ScreenFrame on_screen{glm::dvec3(sum(0, s, t, 0, 0), sum(1, s, t, 0, 0), sum(2, s, t, 0, 0)),
+                              glm::dvec3(sum(0, s, t, 1, 0), sum(1, s, t, 1, 0), sum(2, s, t, 1, 0)),
+                              glm::dvec3(sum(0, s, t, 0, 1), sum(1, s, t, 0, 1), sum(2, s, t, 0, 1))};
   BezierPatch::Frame want{};
-  const FrameEnd end = frames.at(ScreenFrame{glm::dvec3(o.x[k], o.y[k], o.depth[k]), glm::dvec3(o.x_s[k], o.y_s[k], o.e_s[k]),
-                                             glm::dvec3(o.x_t[k], o.y_t[k], o.e_t[k])},
-                                 want);
-  ++ends[static_cast<int>(end)];
+  const FrameEnd end = WorldFrames(in.map).at(on_screen, want);
+  ++frame_ends()[static_cast<int>(end)];
   EXPECT_EQ(o.frame_end[k], static_cast<std::int64_t>(end));
   if (end == FrameEnd::given) {
-    const double got[6] = {o.px[k], o.py[k], o.pz[k], o.nx[k], o.ny[k], o.nz[k]};
-    const double expected[6] = {want.position.x, want.position.y, want.position.z,
-                                want.normal.x,   want.normal.y,   want.normal.z};
-    EXPECT_EQ(std::memcmp(got, expected, sizeof got), 0) << "bit for bit";
+    const glm::dvec3 position(o.px[k], o.py[k], o.pz[k]), normal(o.nx[k], o.ny[k], o.nz[k]);
+    EXPECT_LT(glm::length(position - want.position), 1e-12 * (1 + glm::length(want.position)));
+    EXPECT_LT(glm::length(normal - want.normal), 1e-12);
   }
   // The start it gives the centre below: the last step's derivatives take it a pixel down.
   if (o.derivations > 0 && (o.down_s[k] != 0 || o.down_t[k] != 0)) {

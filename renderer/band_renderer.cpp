@@ -19,14 +19,13 @@
 #include "renderer/work_bound.hpp"
 
 namespace fb76 {
+namespace {
 
 // Where a fragment is stored, and its depth word: what its depth test reads of it.
-struct Placement {
+struct FragmentPlacement {
   int x, y;
   DepthWord depth;
 };
-
-namespace {
 
 // The depth word of an eye depth (two differences, the division and the scale, then the word's
 // rounding: three tests, the scale to 65535 and the half).
@@ -46,13 +45,13 @@ class FragmentStore {
   DepthWord depth_of(const Fragment& f) const { return scene_.depth.encode(f.eye_depth); }
 
   void store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f) {
-    store(index, patch, f, Placement{f.x, f.y, depth_of(f)}, nullptr);
+    store(index, patch, f, FragmentPlacement{f.x, f.y, depth_of(f)}, nullptr);
   }
 
   // The same with the fragment's pixel and depth word found already (`at`: the fragment itself
   // is read only to be shaded here, or for the hooks) and, when `shaded` is given, its shading
   // made ahead (used only if the test passes). True when the fragment was stored.
-  bool store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f, const Placement& at,
+  bool store(std::size_t index, const ScreenPatchEntry& patch, const Fragment& f, const FragmentPlacement& at,
              const Shaded* shaded) {
     ++stats_.fragments;
     stats_.shading += kDepthWordOps;
@@ -249,7 +248,7 @@ struct BandPatches::Work {
   // Each fragment's pixel and depth word, in order: all that its forecast and its depth test
   // read, a fourteenth of the fragment, so that the storing thread reads the fragments only to
   // shade them (2026-12-24: the forecast waited for the memory at most fragments).
-  std::vector<Placement> placements;
+  std::vector<FragmentPlacement> placements;
   std::vector<Leaf> leaves;
 
   // Ready to be made again (renderer/ordered_work.hpp): the fragments' blocks go back to their
@@ -380,8 +379,10 @@ void BandPatches::forecast(Ahead& ahead, const ScreenPatchEntry& patch, const Wo
     return &ahead.forecast[static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(width) + x];
   };
   if (!work.fragments.published()) throw std::logic_error("BandPatches::forecast: a work's fragments were not published");
+  if (work.placements.size() != work.fragments.size())
+    throw std::logic_error("BandPatches::forecast: a work's placements are not its fragments'");
   auto fragment = work.fragments.begin();
-  for (const Placement& at : work.placements) {
+  for (const FragmentPlacement& at : work.placements) {
     std::uint16_t* h = held(at.x, at.y);
     std::uint32_t slot = Ahead::kNotShaded;
     if (h && at.depth < DepthWord::from_bits(*h)) {

@@ -44,8 +44,9 @@ struct alignas(16) Fragment {
   Real eye_depth;  // its eye-space distance along the view axis
   // A leaf's corners, or a scanned centre's frame (in double precision; in another arithmetic a
   // scanned centre's corners are computed in it, and it comes as a leaf's). One or the other, so
-  // that a fragment stays 176 bytes, a whole number of 16-byte vectors (it is written to memory
-  // in those and read back on two threads, renderer/fragment_list.cpp).
+  // that a fragment stays small: 168 bytes of members, aligned to 176, a whole number of 16-byte
+  // vectors (it is written to memory in those and read back on two threads,
+  // renderer/fragment_list.cpp).
   std::variant<LeafCorners, ScannedCentre> shape;
 
   // Four corners about the centre, in the order (u0, v0), (u0, v1), (u1, v0), (u1, v1): a leaf's

@@ -6,6 +6,7 @@
 #include "renderer/environment.hpp"
 #include "renderer/shading_in.hpp"
 #include "renderer/texture_footprint.hpp"
+#include "renderer/world_frame.hpp"
 
 namespace fb76 {
 
@@ -16,7 +17,9 @@ FloatOps to_viewer_ops(const ScreenProjection& projection) {
 bool FragmentShader::from_screen(const Fragment& f, BezierPatch::Frame& out, RenderStats& tally) const {
   const ScannedCentre* c = f.centre();
   if (!c) return false;
-  // Computed with the others of its piece in Newton's lanes, counted here as shaded.
+  // Computed in Newton's lanes for every scanned centre, since eight lanes take one vector's
+  // time, but counted here, for the fragments shaded only: the emulated machine would map back
+  // those alone, one at a time, as the shading did before.
   tally.shading += WorldFrames::ops_to(c->frame_end);
   if (c->frame_end != FrameEnd::given) return false;
   out.position = c->position, out.normal = c->normal;

@@ -15,7 +15,6 @@
 #include "renderer/screen_scene.hpp"
 #include "renderer/shading.hpp"
 #include "renderer/subdivision.hpp"
-#include "renderer/world_frame.hpp"
 
 namespace fb76 {
 

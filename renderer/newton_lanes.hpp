@@ -16,6 +16,8 @@
 
 #include <cstdint>
 
+#include "renderer/world_map.hpp"
+
 namespace fb76 {
 
 // Centres (starts) handed over at once, solved as groups of a vector each whose chains of
@@ -27,16 +29,6 @@ inline constexpr int kNewtonBatch = 32;
 // (beyond it the centre is another piece's), and, where the piece cannot fold, within kStepInPiece.
 inline constexpr double kStepNearPiece = 3;
 inline constexpr double kStepInPiece = 0.5;
-
-// The world from the screen, p = M^-1 ((X, Y, E) - a) (renderer/world_frame.hpp), and its
-// tests' bounds: where a scanned piece's lanes have it, each lane maps its surface point and
-// tangents to the world's point and unit normal, as WorldFrames::at does, operation for
-// operation.
-struct WorldMapIn {
-  double m[3][3];  // M^-1, column-major: m[column][row]
-  double offset[3];  // a
-  double tangent_floor, degenerate;  // WorldFrames::kTangentFloor, kDegenerate
-};
 
 struct NewtonLanesIn {
   // The piece's net in the power basis of its square: a[4i + j] = (X, Y, E, W) of s^i t^j.

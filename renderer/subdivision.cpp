@@ -536,8 +536,13 @@ class ScanLanes {
       a.answer.eye_depth = o.depth[k];  // E of the net at `at`, by point()'s sums
       a.jacobian = ScreenJacobian{Vec2(o.at_ds_x[k], o.at_ds_y[k]), Vec2(o.at_dt_x[k], o.at_dt_y[k])};
       a.down = Vec2(o.down_s[k], o.down_t[k]);
+      // The lanes write the frame only where they have the map, and it is to be read only where
+      // they gave it.
       a.centre.frame_end = in_.world ? FrameEnd(o.frame_end[k]) : FrameEnd::none;
-      a.centre.position = Vec3(o.px[k], o.py[k], o.pz[k]), a.centre.normal = Vec3(o.nx[k], o.ny[k], o.nz[k]);
+      if (a.centre.frame_end == FrameEnd::given)
+        a.centre.position = Vec3(o.px[k], o.py[k], o.pz[k]), a.centre.normal = Vec3(o.nx[k], o.ny[k], o.nz[k]);
+      else
+        a.centre.position = a.centre.normal = Vec3(0);
     }
     counts.ops += tally;
   }
@@ -1200,8 +1205,9 @@ class Subdivider {
                                                    Vec2(kPixelCorners[3])};
 
   // The corners' parameters uv + J^-1 d for each corner's offset d on screen, in this
-  // arithmetic's numbers, as Fragment::corner_uv() computes them in double (with no area on
-  // screen, every corner is the centre).
+  // arithmetic's numbers (with no area on screen, every corner is the centre). Four quotients:
+  // Fragment::corner_uv() takes two in double and negates them, which IEEE arithmetic makes the
+  // same numbers, but a fixed-point or FP11 quotient need not be odd.
   static void set_corner_uv(Fragment& f, Vec2 uv, const Vec2& ju, const Vec2& jv) {
     const Real det = ju.x * jv.y - ju.y * jv.x;
     if (!(abs(det) > 0)) {

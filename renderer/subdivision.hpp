@@ -18,10 +18,10 @@
 
 #include "renderer/float_ops.hpp"
 #include "renderer/fragment.hpp"
-#include "renderer/newton_lanes.hpp"
 #include "renderer/real.hpp"
 #include "renderer/subdivision_end.hpp"
 #include "renderer/work_bound.hpp"
+#include "renderer/world_map.hpp"
 
 namespace fb76 {
 

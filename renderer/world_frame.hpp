@@ -14,13 +14,11 @@
 // projected net split to the piece, and its sums run in another order.
 #pragma once
 
-#include <cstdint>
-
 #include "renderer/bezier_patch.hpp"
 #include "renderer/camera.hpp"
 #include "renderer/float_ops.hpp"
 #include "renderer/fragment.hpp"
-#include "renderer/newton_lanes.hpp"
+#include "renderer/world_map.hpp"
 #include "renderer/real.hpp"
 
 namespace fb76 {
@@ -38,9 +36,6 @@ struct ScreenFrame {
 class WorldFrames {
  public:
   explicit WorldFrames(const ScreenProjection& projection);
-  // From M^-1 and a themselves.
-  WorldFrames(const glm::mat<3, 3, Real>& world_from_screen, const Vec3& offset)
-      : world_from_screen_(world_from_screen), offset_(offset) {}
   // From Newton's lanes' map, with its bounds.
   explicit WorldFrames(const WorldMapIn& map);
 
@@ -77,10 +72,7 @@ class WorldFrames {
   // (renderer/newton_lanes.hpp), and the tests hold them to these.
   FrameEnd at(const ScreenFrame& f, BezierPatch::Frame& out) const;
 
-  // M^-1 (column-major, as glm's: world_from_screen()[c][r]) and a.
-  const glm::mat<3, 3, Real>& world_from_screen() const { return world_from_screen_; }
-  const Vec3& offset() const { return offset_; }
-  // The same, with the tests' bounds, for Newton's lanes.
+  // M^-1 and a, with the tests' bounds, for Newton's lanes.
   WorldMapIn lanes_map() const;
 
  private:

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "emu/band_scheduler.hpp"
+#include "renderer/fragment_shader.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 #include "renderer/subdivision.hpp"
@@ -241,6 +242,54 @@ TEST(DirectScan, TheShadingEvaluatesThePatchOnlyWhereNoFrameCameFromTheScreen) {
   EXPECT_EQ(two.stats.patch_evaluations, one.stats.patch_evaluations);
   EXPECT_EQ(two.stats.shading, one.stats.shading);
   EXPECT_EQ(two.stats.fragments_shaded, one.stats.fragments_shaded);
+}
+
+// What the shading counts for a scanned centre: what its lanes computed for its frame
+// (WorldFrames::ops_to its end) in place of the patch's frame where they gave it, and its
+// corners' (u, v) where a texture reads them; against the same fragment as a leaf's, which
+// evaluates the patch and brings its corners.
+TEST(DirectScan, TheShadingCountsWhatAScannedCentresLanesComputed) {
+  for (const char* name : {"scenes/teapot.toml", "scenes/fig2-grid.toml"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = read_scene(fixture(name));
+    const ScreenScene screen(scene, 512, 512);
+    const FragmentShader shader(screen);
+    const ScreenPatchEntry& patch = screen.patches[5];
+    const bool textured = patch.object->texture != nullptr;
+    const Real u = 0.4, v = 0.6;
+    FloatOps frame_ops;
+    const BezierPatch::Frame at = patch.world->frame(u, v, frame_ops);
+    Fragment leaf{200, 150, u, v, 20, {}};
+    LeafCorners& own = leaf.shape.emplace<LeafCorners>();
+    own.xy = {Vec2(199.5, 149.5), Vec2(199.5, 150.5), Vec2(200.5, 149.5), Vec2(200.5, 150.5)};
+    own.uv = {Vec2(u - 0.01, v - 0.01), Vec2(u - 0.01, v + 0.01), Vec2(u + 0.01, v - 0.01), Vec2(u + 0.01, v + 0.01)};
+    RenderStats as_leaf;
+    shader.shade(patch, leaf, as_leaf);
+    EXPECT_EQ(as_leaf.patch_evaluations, 1u);
+    const FloatOps corners = textured ? Fragment::kCornerUvOps : FloatOps{};
+    for (const FrameEnd end : {FrameEnd::none, FrameEnd::short_tangent, FrameEnd::degenerate, FrameEnd::given}) {
+      SCOPED_TRACE(static_cast<int>(end));
+      Fragment scanned = leaf;
+      scanned.shape = ScannedCentre{at.position, at.normal, Vec2(50, 1), Vec2(-2, 50), end};
+      RenderStats tally;
+      shader.shade(patch, scanned, tally);
+      if (end == FrameEnd::given) {
+        EXPECT_EQ(tally.patch_evaluations, 0u);
+        EXPECT_EQ(tally.shading + frame_ops, as_leaf.shading + WorldFrames::ops_to(end) + corners);
+      } else {
+        EXPECT_EQ(tally.patch_evaluations, 1u);
+        EXPECT_EQ(tally.shading, as_leaf.shading + WorldFrames::ops_to(end) + corners);
+      }
+    }
+  }
+}
+
+// What the map back to the world counts, by how far it went.
+TEST(WorldFrames, CountWhatTheyComputedToTheirEnd) {
+  EXPECT_EQ(WorldFrames::ops_to(FrameEnd::none), FloatOps{});
+  EXPECT_EQ(WorldFrames::ops_to(FrameEnd::short_tangent), WorldFrames::kTangentTestOps);
+  EXPECT_EQ(WorldFrames::ops_to(FrameEnd::degenerate), WorldFrames::kTangentTestOps + WorldFrames::kNormalTestOps);
+  EXPECT_EQ(WorldFrames::ops_to(FrameEnd::given), WorldFrames::kOps);
 }
 
 // Through the memory, the plain teapot's words are the same either way: the depth test sees the

@@ -19,8 +19,8 @@ namespace {
 // A fragment every byte of which depends on k (corners with a fraction, so no two agree).
 Fragment numbered(int k) {
   Fragment f{k, -k, 0.25 + k, 0.5 - k, 1e-3 * k, {}};
-  // Two fragments in three a scanned centre's (a frame on screen, and its pixel's corners), the
-  // others a leaf's own corners.
+  // Two fragments in three a scanned centre's (a frame in the world, and its pixel's corners),
+  // the others a leaf's own corners.
   if (k % 3 != 0) {
     f.shape = ScannedCentre{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec2(1.0 / (k + 3), 0.125 * k),
                             Vec2(-0.0625 * k, 2.0 / (k + 5)), FrameEnd(k % 4)};

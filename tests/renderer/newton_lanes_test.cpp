@@ -53,11 +53,11 @@ NewtonLanesIn piece(std::mt19937& rng) {
   // A map back to a world, some invertible 3 x 3 and an offset; its tests' bounds WorldFrames',
   // or raised so that every tangent is refused as short, or every normal as degenerate.
   std::uniform_real_distribution<double> entry(-1, 1);
-  const glm::dmat3 m(2 + entry(rng), entry(rng), entry(rng), entry(rng), 2 + entry(rng), entry(rng), entry(rng),
-                     entry(rng), 2 + entry(rng));
-  const WorldFrames frames(m, glm::dvec3(entry(rng), entry(rng), 10 * entry(rng)));
   in.world = true;
-  in.map = frames.lanes_map();
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) in.map.m[c][r] = (c == r ? 2 : 0) + entry(rng);
+  for (int r = 0; r < 3; ++r) in.map.offset[r] = (r == 2 ? 10 : 1) * entry(rng);
+  in.map.tangent_floor = WorldFrames::kTangentFloor, in.map.degenerate = WorldFrames::kDegenerate;
   const auto bounds = rng() % 3;
   if (bounds == 1) in.map.tangent_floor = 1;
   if (bounds == 2) in.map.degenerate = 1e3;

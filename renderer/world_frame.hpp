@@ -18,17 +18,18 @@
 #include "renderer/camera.hpp"
 #include "renderer/float_ops.hpp"
 #include "renderer/fragment.hpp"
-#include "renderer/world_map.hpp"
 #include "renderer/real.hpp"
+#include "renderer/world_map.hpp"
 
 namespace fb76 {
 
 // A surface point as a scanned piece's Newton leaves it: the net's homogeneous (X, Y, E) at the
 // solution, and their derivatives along the piece's parameters s and t (along u and v, each
-// scaled by the piece's size, which no direction sees). The projection maps them back to the
-// world's point and normal (renderer/world_frame.hpp), so the shading need not evaluate the
-// patch at the point again. (At Newton's last point, which the fragment's (u, v) clamp into the
-// piece's square: they differ by no more than Newton's goal of 10^-9 pixel.)
+// scaled by the piece's size, which no direction sees). WorldFrames::at maps them back to the
+// world's point and normal, as Newton's lanes do for a scanned piece's centres, so that the
+// shading need not evaluate the patch at the point again. (At Newton's last point, which the
+// fragment's (u, v) clamp into the piece's square: they differ by no more than Newton's goal of
+// 10^-9 pixel.)
 struct ScreenFrame {
   Vec3 point, along_s, along_t;
 };

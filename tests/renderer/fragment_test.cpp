@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <utility>
 
 namespace fb76 {
 namespace {
@@ -20,7 +22,10 @@ TEST(Fragment, ScannedCornersMapOntoThePixelsCorners) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> unit(0, 1), slope(-300, 300);
   for (int k = 0; k < 1000; ++k) {
-    const Vec2 uv(unit(rng), unit(rng)), ju(slope(rng), slope(rng)), jv(slope(rng), slope(rng));
+    // Drawn one by one: the order of a constructor's arguments is the compiler's.
+    Real draw[6];
+    for (int i = 0; i < 6; ++i) draw[i] = i < 2 ? unit(rng) : slope(rng);
+    const Vec2 uv(draw[0], draw[1]), ju(draw[2], draw[3]), jv(draw[4], draw[5]);
     const Fragment f = scanned(uv, ju, jv);
     const std::array<Vec2, 4> xy = f.corner_xy(), corners = f.corner_uv();
     ASSERT_TRUE(f.scanned());
@@ -33,12 +38,14 @@ TEST(Fragment, ScannedCornersMapOntoThePixelsCorners) {
       ASSERT_NEAR(on_screen.x, kPixelCorners[c].x, 1e-9 * scale) << k;
       ASSERT_NEAR(on_screen.y, kPixelCorners[c].y, 1e-9 * scale) << k;
     }
-    // Opposite corners lie opposite about the centre (each offset from uv rounded once, in
-    // numbers under 1).
-    for (int axis = 0; axis < 2; ++axis) {
-      ASSERT_NEAR(corners[0][axis] - uv[axis], uv[axis] - corners[3][axis], 4e-16) << k;
-      ASSERT_NEAR(corners[1][axis] - uv[axis], uv[axis] - corners[2][axis], 4e-16) << k;
-    }
+    // Opposite corners lie opposite about the centre: each corner is uv plus or minus the same
+    // offset, rounded once, and each difference here rounded once more (a few units in the last
+    // place of the offset's size).
+    for (int axis = 0; axis < 2; ++axis)
+      for (const auto& [a, b] : {std::pair{0, 3}, std::pair{1, 2}}) {
+        const Real there = corners[a][axis] - uv[axis], back = uv[axis] - corners[b][axis];
+        ASSERT_NEAR(there, back, 1e-15 * (1 + std::abs(there))) << k;
+      }
   }
 }
 

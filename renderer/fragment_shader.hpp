@@ -1,9 +1,9 @@
 // The shading of a fragment that is to be stored (Blinn & Newell 1976): the surface point and
 // normal from the world patch (or a scanned centre's own, which its Newton's lanes mapped back
-// from the screen, renderer/world_frame.hpp), the texture filtered over the fragment's footprint, the
-// environment seen in the mirror, the lighting model, the intensity word. It reads only the
-// scene and counts what it computed into the stats it is given, so that the band renderer can
-// shade fragments on several host threads at once (renderer/band_renderer.cpp).
+// from the screen, renderer/world_frame.hpp), the texture filtered over the fragment's
+// footprint, the environment seen in the mirror, the lighting model, the intensity word. It
+// reads only the scene and counts what it computed into the stats it is given, so that the band
+// renderer can shade fragments on several host threads at once (renderer/band_renderer.cpp).
 #pragma once
 
 #include <array>

@@ -79,7 +79,8 @@ FIXED_TEST(FromDouble) {
   using F = typename FixedChecks<H>::F;
   std::uniform_real_distribution<double> unit(-1, 1);
   for (int k = 0; k < 200000; ++k) {
-    const double d = std::ldexp(unit(t.rng), static_cast<int>(t.rng() % 40) - 22);  // 2^-22 to 2^17
+    const double mantissa = unit(t.rng);  // drawn one by one: a call's arguments have no order
+    const double d = std::ldexp(mantissa, static_cast<int>(t.rng() % 40) - 22);  // 2^-22 to 2^17
     const long double scaled = static_cast<long double>(d) * 65536;
     const long double nearest = std::copysign(std::floor(std::fabs(scaled) + 0.5L), scaled);
     t.expect(F(d), saturated(nearest), "from double", static_cast<std::int64_t>(scaled));

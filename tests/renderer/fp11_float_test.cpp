@@ -190,7 +190,8 @@ FP11_BOTH(AdditionAndSubtraction) {
     const F x = a.random_f(1, 255);
     // Exponents up to 38 apart (so that long double holds the exact sum), some beyond the range.
     const int ex = fp11::exponent_field(x.bits());
-    const int ey = std::clamp(ex - static_cast<int>(a.rng() % 39) * (a.rng() & 1 ? 1 : -1), 1, 255);
+    const int apart = static_cast<int>(a.rng() % 39);  // drawn before the sign, on every compiler
+    const int ey = std::clamp(ex - apart * (a.rng() & 1 ? 1 : -1), 1, 255);
     const F y = a.random_f(ey, ey);
     const long double lx = double(x), ly = double(y);
     a.expect_result(x + y, rounded(lx + ly, R), "add", lx, ly);

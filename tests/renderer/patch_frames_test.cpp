@@ -24,7 +24,7 @@ bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof
 BezierPatch random_patch(std::mt19937& rng) {
   std::uniform_real_distribution<double> coordinate(-5, 5);
   BezierPatch patch;
-  for (Vec3& q : patch.p) q = Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+  for (Vec3& q : patch.p) q.x = coordinate(rng), q.y = coordinate(rng), q.z = coordinate(rng);  // in this order
   return patch;
 }
 
@@ -32,7 +32,7 @@ BezierPatch random_patch(std::mt19937& rng) {
 std::array<Vec2, 4> random_points(std::mt19937& rng) {
   std::uniform_real_distribution<double> parameter(-0.2, 1.2);
   std::array<Vec2, 4> uv;
-  for (Vec2& p : uv) p = Vec2(parameter(rng), parameter(rng));
+  for (Vec2& p : uv) p.x = parameter(rng), p.y = parameter(rng);
   return uv;
 }
 
@@ -75,7 +75,10 @@ void expect_frames_as_frame(const BezierPatch& patch, const std::array<Vec2, 4>&
 TEST(PatchFrames, AreFrameBitForBitOnRandomPatches) {
   std::mt19937 rng(5);
   LaneCount lanes;
-  for (int n = 0; n < 2000; ++n) expect_frames_as_frame(random_patch(rng), random_points(rng), lanes);
+  for (int n = 0; n < 2000; ++n) {
+    const BezierPatch patch = random_patch(rng);  // before its points, on every compiler
+    expect_frames_as_frame(patch, random_points(rng), lanes);
+  }
   EXPECT_EQ(lanes.handed_back, 0) << "a random patch is not degenerate: every frame is the lanes' own";
 }
 
@@ -83,7 +86,10 @@ TEST(PatchFrames, OnlyTheCountedPointsAreCountedAndTaken) {
   std::mt19937 rng(8);
   LaneCount lanes;
   for (int count = 1; count <= 4; ++count)
-    for (int n = 0; n < 50; ++n) expect_frames_as_frame(random_patch(rng), random_points(rng), lanes, count);
+    for (int n = 0; n < 50; ++n) {
+      const BezierPatch patch = random_patch(rng);
+      expect_frames_as_frame(patch, random_points(rng), lanes, count);
+    }
   EXPECT_EQ(lanes.own, 50 * (1 + 2 + 3 + 4));
   FloatOps tally;
   EXPECT_THROW(random_patch(rng).frames(random_points(rng), tally, 0), std::invalid_argument);

@@ -175,8 +175,10 @@ TEST_F(SceneTrees, CountsOfASmallTreeAsWorkedOutByHand) {
 Camera random_camera(std::mt19937& rng) {
   std::uniform_real_distribution<Real> ground(-10, 50), height(1, 60), fov(15, 90);
   Camera c;
-  c.eye = Vec3(ground(rng), ground(rng), height(rng));
-  c.look_at = Vec3(ground(rng), ground(rng), 0);
+  // Each number drawn by itself: a call's arguments are evaluated in no set order, so compilers
+  // would build other cameras from the same seed.
+  c.eye.x = ground(rng), c.eye.y = ground(rng), c.eye.z = height(rng);
+  c.look_at.x = ground(rng), c.look_at.y = ground(rng), c.look_at.z = 0;
   c.fov_degrees = fov(rng);
   return c;
 }

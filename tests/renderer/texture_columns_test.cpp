@@ -30,8 +30,12 @@ std::vector<RowColumnsIn> cases(std::uint32_t seed) {
       return unit(rng) < 0.05 ? sign * 1e-12 : sign * std::pow(10.0, scale(rng));
     };
     const double radius = unit(rng) < 0.5 ? 1.0 : 0.5;
-    out.push_back({centre(rng), centre(rng), column_band(coefficient(), coefficient(), radius),
-                   column_band(coefficient(), coefficient(), radius), first_row(rng), stride_of(rng), rows_of(rng)});
+    // A braced list's numbers are drawn in its order; a call's arguments in none, so the bands'
+    // coefficients are drawn first.
+    const double cs = centre(rng), ct = centre(rng);
+    const double x_slope = coefficient(), x_offset = coefficient(), y_slope = coefficient(), y_offset = coefficient();
+    out.push_back({cs, ct, column_band(x_slope, x_offset, radius), column_band(y_slope, y_offset, radius),
+                   first_row(rng), stride_of(rng), rows_of(rng)});
   }
   return out;
 }
@@ -79,7 +83,10 @@ TEST(TextureColumns, EachRowsColumnsAreThoseOfItsBandsAlone) {
 TEST(TextureColumns, AColumnLeftOutWeighsNothing) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0, 1), centre(-50, 300), scale(-4, 2);
-  const auto coefficient = [&] { return (unit(rng) < 0.5 ? -1 : 1) * std::pow(10.0, scale(rng)); };
+  const auto coefficient = [&] {
+    const double sign = unit(rng) < 0.5 ? -1 : 1;  // drawn before the size, on every compiler
+    return sign * std::pow(10.0, scale(rng));
+  };
   int checked = 0;
   for (int n = 0; n < 1000; ++n) {
     const bool pyramid = unit(rng) < 0.5;

@@ -176,7 +176,8 @@ TEST(TextureFilter, SumsAreTheDefinitionsOverShearedFootprintsAndAcrossTheEdges)
       for (int k = 0; k < 400; ++k) {
         // The box kernel is half the pyramid's size: twice the texels keep it off the
         // reconstruction (under 64 texels).
-        const Footprint f = sheared_footprint(rng, across(rng) * (kind == FilterKind::catmull ? 2 : 1));
+        const Real size = across(rng) * (kind == FilterKind::catmull ? 2 : 1);  // drawn before the footprint's own
+        const Footprint f = sheared_footprint(rng, size);
         const Real expected = definition_sum(t.texels(), wrap, f, kind == FilterKind::pyramid);
         ASSERT_NEAR(filter_texture(t, f, kind, stats), expected, 1e-12) << filter_name(kind) << " footprint " << k;
       }
@@ -198,7 +199,7 @@ TEST(TextureFilter, AWholeTextureAwayInARepeatingTextureIsTheSameSum) {
     FilterStats stats;
     for (int k = 0; k < 200; ++k) {
       Footprint f = sheared_footprint(rng, texels);
-      f.uv = Vec2(sixteenths(rng), sixteenths(rng)) / Real(256 * 16);
+      f.uv.x = sixteenths(rng) / Real(256 * 16), f.uv.y = sixteenths(rng) / Real(256 * 16);
       const Real here = filter_texture(t, f, FilterKind::pyramid, stats);
       for (const Vec2 away : {Vec2(1, 0), Vec2(0, -1), Vec2(-1, 2)}) {
         Footprint g = f;
@@ -255,9 +256,10 @@ TEST(TextureFilter, MagnifiedInPlaceIsTheWrappedReconstruction) {
   FilterStats stats;
   for (int k = 0; k < 500; ++k) {
     Footprint f;
-    f.uv = Vec2(sixteenths(rng), sixteenths(rng)) / Real(256 * 16);
-    f.du_dxy = Vec2(eighths(rng), eighths(rng)) / Real(8 * 256);  // under a texel a pixel
-    f.dv_dxy = Vec2(eighths(rng), eighths(rng)) / Real(8 * 256);
+    // One by one, in this order on every compiler (a call's arguments have none).
+    f.uv.x = sixteenths(rng) / Real(256 * 16), f.uv.y = sixteenths(rng) / Real(256 * 16);
+    f.du_dxy.x = eighths(rng) / Real(8 * 256), f.du_dxy.y = eighths(rng) / Real(8 * 256);  // under a texel a pixel
+    f.dv_dxy.x = eighths(rng) / Real(8 * 256), f.dv_dxy.y = eighths(rng) / Real(8 * 256);
     if (f.du_dxy.x * f.dv_dxy.y - f.du_dxy.y * f.dv_dxy.x == 0) f.du_dxy.x = f.dv_dxy.y = Real(1) / 256;
     Footprint away = f;
     away.uv += Vec2(1, 1);

@@ -80,7 +80,8 @@ Worst compare_on_the_teapot(Projection projection, int cameras, std::uint32_t se
     for (const BezierPatch& world : patches) {
       const BezierPatch xye = screen_net(view, world);
       for (int n = 0; n < 8; ++n) {
-        const Vec2 uv(parameter(rng), parameter(rng));
+        Vec2 uv;
+        uv.x = parameter(rng), uv.y = parameter(rng);  // in this order on every compiler
         BezierPatch::Frame got;
         if (frames.at(frame_of_piece(xye, uv, pixels(rng), projection), got) != FrameEnd::given) {
           ++worst.refused;

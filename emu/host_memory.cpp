@@ -1,6 +1,8 @@
 #include "emu/host_memory.hpp"
 
 #include <cstdlib>  // a C library header first: it defines __GLIBC__
+#include <fstream>
+#include <string>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -19,6 +21,13 @@ bool keep_freed_memory() {
 #else
   return false;
 #endif
+}
+
+long peak_resident_kib() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+  return -1;
 }
 
 }  // namespace fb76

@@ -13,6 +13,7 @@
 #include "emu/commands/render_outputs.hpp"
 #include "emu/commands/threads_option.hpp"
 #include "emu/dump_description.hpp"
+#include "emu/host_memory.hpp"
 #include "emu/layout_names.hpp"
 #include "renderer/orbit_pose.hpp"
 #include "renderer/scene_reader.hpp"
@@ -156,6 +157,9 @@ void run_render(const RenderOptions& o) {
       std::cout << "  (of the direct scan, --subdivision scan: not the 1976 program, which --subdivision pixel times)\n";
     std::cout << "host time                 " << std::fixed << std::setprecision(1) << job.stats.wall_seconds * 1000
               << " ms\n" << std::defaultfloat;
+    if (const long peak = peak_resident_kib(); peak >= 0)
+      std::cout << "host memory at its peak   " << std::fixed << std::setprecision(1) << static_cast<double>(peak) / 1024
+                << " MiB resident\n" << std::defaultfloat;
   }
   std::cout << "wrote " << o.picture << (o.dump.empty() ? "" : " and " + o.dump) << '\n';
 }

@@ -1,5 +1,6 @@
 // Freed memory is kept for reuse: after keep_freed_memory(), a picture's worth of large blocks
 // allocated, written and freed again and again faults in no fresh pages after the first time.
+// And the process's peak resident memory grows by what it writes.
 #include "emu/host_memory.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,19 @@ TEST(HostMemory, PicturesAfterTheFirstFaultInNoFreshPages) {
   for (int picture = 0; picture < 20; ++picture) one_picture();
   // Without it, glibc gives the freed heap top back: 600 fresh pages a picture, 12,000 in all.
   EXPECT_LT(minor_faults() - before, 100);
+}
+
+TEST(HostMemory, ThePeakGrowsByTheMemoryWritten) {
+  const long before = peak_resident_kib();
+  if (before < 0) GTEST_SKIP() << "the host does not say (no /proc/self/status)";
+  constexpr std::size_t kMore = std::size_t{64} << 20;  // resident at once: the peak holds at least this
+  const std::unique_ptr<std::uint8_t[]> block(new std::uint8_t[kMore]);
+  for (std::size_t at = 0; at < kMore; at += 4096) block[at] = static_cast<std::uint8_t>(at >> 12);
+  volatile std::uint8_t seen = block[kMore / 2];
+  (void)seen;
+  const long after = peak_resident_kib();
+  EXPECT_GE(after, static_cast<long>(kMore >> 10)) << "KiB";
+  EXPECT_GE(after, before);
 }
 
 }  // namespace

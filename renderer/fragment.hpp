@@ -22,9 +22,18 @@ enum class FrameEnd : std::uint8_t { none, short_tangent, degenerate, given };
 inline constexpr std::array<Vec2, 4> kPixelCorners = {Vec2(-0.5, -0.5), Vec2(-0.5, 0.5), Vec2(0.5, -0.5),
                                                      Vec2(0.5, 0.5)};
 
-// A leaf's corners, exact points of the surface: on screen and in (u, v).
+// A leaf's corners, exact points of the surface: on screen, and in (u, v) the corners of its
+// square of parameters, (u0, v0) and (u1, v1), of which the other two are made.
 struct LeafCorners {
-  std::array<Vec2, 4> xy, uv;
+  std::array<Vec2, 4> xy;
+  Vec2 uv0, uv1;
+  std::array<Vec2, 4> uv() const { return {uv0, Vec2(uv0.x, uv1.y), Vec2(uv1.x, uv0.y), uv1}; }
+};
+
+// A scanned centre's corners as another arithmetic computed them (renderer/arith): its pixel's on
+// screen, and their (u, v).
+struct PixelCorners {
+  std::array<Vec2, 4> uv;
 };
 
 // A scanned centre: the world's point and unit normal there, as Newton's lanes found them from
@@ -43,11 +52,10 @@ struct alignas(16) Fragment {
   Real u, v;       // the patch parameters of the surface point seen at that centre
   Real eye_depth;  // its eye-space distance along the view axis
   // A leaf's corners, or a scanned centre's frame (in double precision; in another arithmetic a
-  // scanned centre's corners are computed in it, and it comes as a leaf's). One or the other, so
-  // that a fragment stays small: 168 bytes of members, aligned to 176, a whole number of 16-byte
-  // vectors (it is written to memory in those and read back on two threads,
-  // renderer/fragment_list.cpp).
-  std::variant<LeafCorners, ScannedCentre> shape;
+  // scanned centre's corners are computed in it, and it comes with them). One of them, so that a
+  // fragment stays small: 136 bytes of members, aligned to 144, a whole number of 16-byte vectors
+  // (it is written to memory in those and read back on two threads, renderer/fragment_list.cpp).
+  std::variant<LeafCorners, ScannedCentre, PixelCorners> shape;
 
   // Four corners about the centre, in the order (u0, v0), (u0, v1), (u1, v0), (u1, v1): a leaf's
   // own, exact points of the surface; or a scanned centre's pixel's, at the parameters the
@@ -65,7 +73,8 @@ struct alignas(16) Fragment {
   // not four, and uv + (-o) is uv - o. Only the sign of a zero image can differ, which uv + 0
   // does not show (uv is never -0). Costs kCornerUvOps.
   std::array<Vec2, 4> corner_uv() const {
-    if (const auto* leaf = std::get_if<LeafCorners>(&shape)) return leaf->uv;
+    if (const auto* leaf = std::get_if<LeafCorners>(&shape)) return leaf->uv();
+    if (const auto* given = std::get_if<PixelCorners>(&shape)) return given->uv;
     const ScannedCentre& c = std::get<ScannedCentre>(shape);
     const Vec2 uv(u, v);
     const Real det = c.ju.x * c.jv.y - c.ju.y * c.jv.x;
@@ -80,5 +89,9 @@ struct alignas(16) Fragment {
   bool scanned() const { return std::holds_alternative<ScannedCentre>(shape); }
   const ScannedCentre* centre() const { return std::get_if<ScannedCentre>(&shape); }
 };
+
+// Every fragment crosses the memory twice on two threads: a larger one costs them time
+// (docs/benchmarks.md).
+static_assert(sizeof(Fragment) == 144);
 
 }  // namespace fb76

@@ -807,8 +807,9 @@ class Subdivider {
 #ifndef FB76_ARITH
     LeafCorners& corners = c.f.shape.emplace<LeafCorners>();
     corners.xy = {screen[0], screen[3], screen[12], screen[15]};
-    corners.uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
+    corners.uv0 = Vec2(piece.u0, piece.v0), corners.uv1 = Vec2(u1, v1);
 #else
+    c.f.scanned = false;
     c.f.on_screen = {screen[0], screen[3], screen[12], screen[15]};
     c.f.corner_uv = {Vec2(piece.u0, piece.v0), Vec2(piece.u0, v1), Vec2(u1, piece.v0), Vec2(u1, v1)};
 #endif
@@ -1180,7 +1181,7 @@ class Subdivider {
     centre.frame_end = scanned.centre.frame_end, centre.ju = ju, centre.jv = jv;
 #else
     counts_.ops += ::fb76::Fragment::kCornerUvOps;
-    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}};
+    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}, true};
     const Vec2 c(x + 0.5, y + 0.5);
     for (std::size_t k = 0; k < 4; ++k) f.on_screen[k] = c + kCorners[k];
     set_corner_uv(f, uv, ju, jv);

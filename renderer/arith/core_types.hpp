@@ -28,7 +28,8 @@ struct FragmentOf {
   R u, v;
   R eye_depth;
   std::array<glm::vec<2, R>, 4> corner_uv;
-  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen (as fb76::Fragment's LeafCorners)
+  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen
+  bool scanned;  // a scanned centre's, its pixel's corners (fb76::PixelCorners); else a leaf's (LeafCorners)
 };
 
 template <class R>

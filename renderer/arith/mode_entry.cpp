@@ -25,8 +25,15 @@ DepthClip to_mode(const ::fb76::DepthClip& c) { return {Real(c.near), Real(c.far
 
 ::fb76::Fragment to_double(const Fragment& f) {
   ::fb76::Fragment r{f.x, f.y, double(f.u), double(f.v), double(f.eye_depth), {}};
+  if (f.scanned) {
+    ::fb76::PixelCorners& corners = r.shape.emplace<::fb76::PixelCorners>();
+    for (std::size_t k = 0; k < 4; ++k) corners.uv[k] = to_double(f.corner_uv[k]);
+    return r;
+  }
+  // A leaf's corners in (u, v) are its square's: the first and the last give all four.
   ::fb76::LeafCorners& corners = r.shape.emplace<::fb76::LeafCorners>();
-  for (std::size_t k = 0; k < 4; ++k) corners.xy[k] = to_double(f.on_screen[k]), corners.uv[k] = to_double(f.corner_uv[k]);
+  for (std::size_t k = 0; k < 4; ++k) corners.xy[k] = to_double(f.on_screen[k]);
+  corners.uv0 = to_double(f.corner_uv[0]), corners.uv1 = to_double(f.corner_uv[3]);
   return r;
 }
 

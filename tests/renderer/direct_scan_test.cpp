@@ -262,7 +262,7 @@ TEST(DirectScan, TheShadingCountsWhatAScannedCentresLanesComputed) {
     Fragment leaf{200, 150, u, v, 20, {}};
     LeafCorners& own = leaf.shape.emplace<LeafCorners>();
     own.xy = {Vec2(199.5, 149.5), Vec2(199.5, 150.5), Vec2(200.5, 149.5), Vec2(200.5, 150.5)};
-    own.uv = {Vec2(u - 0.01, v - 0.01), Vec2(u - 0.01, v + 0.01), Vec2(u + 0.01, v - 0.01), Vec2(u + 0.01, v + 0.01)};
+    own.uv0 = Vec2(u - 0.01, v - 0.01), own.uv1 = Vec2(u + 0.01, v + 0.01);
     RenderStats as_leaf;
     shader.shade(patch, leaf, as_leaf);
     EXPECT_EQ(as_leaf.patch_evaluations, 1u);

@@ -19,18 +19,21 @@ namespace {
 // A fragment every byte of which depends on k (corners with a fraction, so no two agree).
 Fragment numbered(int k) {
   Fragment f{k, -k, 0.25 + k, 0.5 - k, 1e-3 * k, {}};
-  // Two fragments in three a scanned centre's (a frame in the world, and its pixel's corners),
-  // the others a leaf's own corners.
-  if (k % 3 != 0) {
+  // Of six fragments, three a scanned centre's (a frame in the world, and its pixel's corners),
+  // one a scanned centre's corners from another arithmetic, the others a leaf's own corners.
+  if (k % 6 == 1) {
+    PixelCorners& given = f.shape.emplace<PixelCorners>();
+    for (int c = 0; c < 4; ++c) given.uv[c] = Vec2(1.0 / (k + c + 1), -1.0 / (k + c + 2));
+    return f;
+  }
+  if (k % 2 == 0) {
     f.shape = ScannedCentre{Vec3(k, 2.0 / k, 3.5), Vec3(-k, 0.5, 1.0 / (k + 7)), Vec2(1.0 / (k + 3), 0.125 * k),
                             Vec2(-0.0625 * k, 2.0 / (k + 5)), FrameEnd(k % 4)};
     return f;
   }
   LeafCorners& corners = f.shape.emplace<LeafCorners>();
-  for (int c = 0; c < 4; ++c) {
-    corners.xy[c] = Vec2(k + 0.125 * c, k - 0.0625 * c);
-    corners.uv[c] = Vec2(1.0 / (k + c + 1), -1.0 / (k + c + 2));
-  }
+  for (int c = 0; c < 4; ++c) corners.xy[c] = Vec2(k + 0.125 * c, k - 0.0625 * c);
+  corners.uv0 = Vec2(1.0 / (k + 1), -1.0 / (k + 2)), corners.uv1 = Vec2(1.0 / (k + 4), -1.0 / (k + 5));
   return f;
 }
 

@@ -61,11 +61,24 @@ TEST(Fragment, ALeafsCornersAreItsOwn) {
   Fragment f{1, 2, 0.5, 0.5, 1, {}};
   LeafCorners& own = f.shape.emplace<LeafCorners>();
   own.xy = {Vec2(1, 2), Vec2(1.5, 2.25), Vec2(0.75, 2.5), Vec2(1.25, 3)};
-  own.uv = {Vec2(0, 0), Vec2(0, 1), Vec2(1, 0), Vec2(1, 1)};
+  own.uv0 = Vec2(0.25, 0.5), own.uv1 = Vec2(0.375, 0.75);
   EXPECT_FALSE(f.scanned());
   EXPECT_EQ(f.centre(), nullptr);
   EXPECT_EQ(f.corner_xy(), own.xy);
-  EXPECT_EQ(f.corner_uv(), own.uv);
+  // In the order (u0, v0), (u0, v1), (u1, v0), (u1, v1).
+  const std::array<Vec2, 4> square = {Vec2(0.25, 0.5), Vec2(0.25, 0.75), Vec2(0.375, 0.5), Vec2(0.375, 0.75)};
+  EXPECT_EQ(f.corner_uv(), square);
+}
+
+TEST(Fragment, CornersFromAnotherArithmeticAreThePixelsOnScreenAndTheirOwnInUV) {
+  Fragment f{7, 3, 0.5, 0.5, 1, {}};
+  PixelCorners& given = f.shape.emplace<PixelCorners>();
+  given.uv = {Vec2(0.1, 0.2), Vec2(0.15, 0.3), Vec2(0.2, 0.1), Vec2(0.3, 0.25)};
+  EXPECT_FALSE(f.scanned()) << "its corners are counted where that arithmetic computed them";
+  EXPECT_EQ(f.centre(), nullptr);
+  const std::array<Vec2, 4> pixel = {Vec2(7, 3), Vec2(7, 4), Vec2(8, 3), Vec2(8, 4)};
+  EXPECT_EQ(f.corner_xy(), pixel);
+  EXPECT_EQ(f.corner_uv(), given.uv);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ add_library(fb76_renderer
   fragment_list.cpp
   huge_pages.cpp
   fragment_shader.cpp
+  helper_threads.cpp
   bezier_patch.cpp
   camera.cpp
   depth_range.cpp

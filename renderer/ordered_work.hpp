@@ -3,6 +3,7 @@
 // machine sees the same bus cycles whatever the number of threads (docs/benchmarks.md).
 #pragma once
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -10,9 +11,10 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 #include <utility>
 #include <vector>
+
+#include "renderer/helper_threads.hpp"
 
 namespace fb76 {
 
@@ -101,7 +103,7 @@ class OrderedCrew {
 // use(i, work, crew) on the calling thread in the order of i, each as soon as its work is made. At
 // most kWorksAheadPerThread x threads works are made ahead of the one in use. The helpers make the
 // works in turn, and take the items of a job the caller shares out (crew.for_each) before any
-// further work; they live until the last work is used, so a job may come with it. The caller,
+// further work; they help until the last work is used, so a job may come with it. The caller,
 // rather than wait for the work it needs next, makes a later one itself. (Its use of the works, the
 // band's stores, which no other thread can do, may then wait for it: the works should be short, and
 // the band renderer shares a large patch out in parts for that.) `use` may keep the work (by moving
@@ -160,19 +162,25 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     }
   };
 
-  // Joined before the slots go, also when `use` throws: the helpers stop at their next claim.
+  // The calling thread's helpers (kept from call to call, renderer/helper_threads.hpp), done
+  // before the slots go, also when `use` throws: they stop at their next claim.
   struct Helpers {
     ordered_work_detail::Shared& s;
-    std::vector<std::jthread> threads;
-    ~Helpers() {  // the jthreads join after this, as members go
+    HelperThreads& threads;
+    bool started = false;
+    ~Helpers() {
       {
         const std::lock_guard lock(s.mutex);
         s.stop = true;
       }
       s.room.notify_all();
+      if (started) threads.wait();
     }
-  } helpers{s, {}};
-  for (unsigned t = 1; t < threads && t < count; ++t) helpers.threads.emplace_back(help);
+  } helpers{s, HelperThreads::of_this_thread()};
+  if (const std::size_t n = std::min<std::size_t>(threads, count); n > 1) {
+    helpers.threads.start(static_cast<unsigned>(n - 1), help);
+    helpers.started = true;
+  }
 
   for (std::size_t i = 0; i < count; ++i) {
     std::unique_lock lock(s.mutex);

@@ -96,6 +96,7 @@ add_executable(fb76_thread_tests
   emu/viewer/orbit_render_test.cpp
   framebuffer/memory_test.cpp
   renderer/fragment_list_test.cpp
+  renderer/helper_threads_test.cpp
   renderer/ordered_work_test.cpp)
 target_include_directories(fb76_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fb76_thread_tests PRIVATE fb76_emu fb76_view fb76_warnings GTest::gtest_main)

@@ -14,22 +14,6 @@ void Unibus::attach(UnibusDevice& device) {
   for (ByteAddress a = device.first(); a <= device.last(); a += 2) decode_[(a - kIoPage) / 2] = &device;
 }
 
-UnibusDevice& Unibus::device_at(ByteAddress address) const {
-  if (address < kIoPage || address >= kUnibusBytes) throw BusTimeoutTrap(address);
-  UnibusDevice* d = decode_[(address - kIoPage) / 2];
-  if (!d) throw BusTimeoutTrap(address);
-  return *d;
-}
-
-std::uint16_t Unibus::read_word(ByteAddress address) {
-  if (address & 1u) throw OddAddressTrap(address);
-  return device_at(address).read(address);
-}
-
-void Unibus::write_word(ByteAddress address, std::uint16_t value) {
-  if (address & 1u) throw OddAddressTrap(address);
-  device_at(address).write(address, value, 0xFFFF);
-}
 
 void Unibus::write_byte(ByteAddress address, std::uint8_t value) {
   const bool high = address & 1u;

@@ -64,4 +64,23 @@ class Unibus {
   std::array<UnibusDevice*, (kUnibusBytes - kIoPage) / 2> decode_{};
 };
 
+// Every word of a render crosses the bus: its cycles are defined here, inline.
+
+inline UnibusDevice& Unibus::device_at(ByteAddress address) const {
+  if (address < kIoPage || address >= kUnibusBytes) throw BusTimeoutTrap(address);
+  UnibusDevice* d = decode_[(address - kIoPage) / 2];
+  if (!d) throw BusTimeoutTrap(address);
+  return *d;
+}
+
+inline std::uint16_t Unibus::read_word(ByteAddress address) {
+  if (address & 1u) throw OddAddressTrap(address);
+  return device_at(address).read(address);
+}
+
+inline void Unibus::write_word(ByteAddress address, std::uint16_t value) {
+  if (address & 1u) throw OddAddressTrap(address);
+  device_at(address).write(address, value, 0xFFFF);
+}
+
 }  // namespace fb76

@@ -1,5 +1,6 @@
 #include "framebuffer/interruption.hpp"
 
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -12,11 +13,13 @@ namespace {
 constexpr int kNoted[] = {SIGINT, SIGTERM, SIGHUP};
 constexpr int kCount = static_cast<int>(std::size(kNoted));
 
-volatile std::sig_atomic_t g_signal = 0;
+// Set by the handler on whichever thread the signal reaches, read by the committing one.
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only use lock-free atomics");
 struct sigaction g_previous[kCount + 1];  // the three, then SIGPIPE
 
 extern "C" void note_signal(int s) {
-  if (g_signal == 0) g_signal = s;
+  if (g_signal.load() == 0) g_signal.store(s);
 }
 
 std::string signal_name(int s) {

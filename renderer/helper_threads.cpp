@@ -1,5 +1,8 @@
 #include "renderer/helper_threads.hpp"
 
+#include <pthread.h>
+
+#include <csignal>
 #include <stdexcept>
 #include <utility>
 
@@ -18,12 +21,27 @@ void HelperThreads::start(unsigned n, std::function<void()> task) {
   {
     const std::lock_guard lock(mutex_);
     if (to_start_ > 0 || running_ > 0) throw std::logic_error("HelperThreads::start: the last task was not waited for");
+    // The threads first, the task after them: if one cannot be started, none has taken it.
+    keep(n);
     task_ = std::move(task);
     ++round_;
     to_start_ = n;
-    while (threads_.size() < n) threads_.emplace_back([this] { serve(); });
   }
   wake_.notify_all();
+}
+
+void HelperThreads::keep(unsigned n) {
+  // A thread starts with its creator's signal mask: every signal blocked while they are made.
+  struct AllBlocked {
+    sigset_t before;
+    AllBlocked() {
+      sigset_t all;
+      sigfillset(&all);
+      pthread_sigmask(SIG_BLOCK, &all, &before);
+    }
+    ~AllBlocked() { pthread_sigmask(SIG_SETMASK, &before, nullptr); }
+  } blocked;
+  while (threads_.size() < n) threads_.emplace_back([this] { serve(); });
 }
 
 void HelperThreads::wait() {
@@ -35,6 +53,11 @@ void HelperThreads::wait() {
 unsigned HelperThreads::kept() const {
   const std::lock_guard lock(mutex_);
   return static_cast<unsigned>(threads_.size());
+}
+
+bool HelperThreads::busy() const {
+  const std::lock_guard lock(mutex_);
+  return to_start_ > 0 || running_ > 0;
 }
 
 HelperThreads& HelperThreads::of_this_thread() {

@@ -1,7 +1,9 @@
 // Host threads kept from one parallel call to the next (renderer/ordered_work.hpp). A thread
-// started and joined for each picture cost about 44 µs on this machine (docs/benchmarks.md), and
-// its stack and thread-local buffers were faulted in again every time; kept, a thread waits
-// between calls, and ends with the thread that owns it.
+// started and joined for each picture cost some 44 µs on this machine, and its stack and
+// thread-local buffers were faulted in again every time (docs/benchmarks.md); kept, a thread
+// waits between calls, and ends with the thread that owns it. The threads block every signal: a
+// signal sent to the process reaches a thread of the program's own, where the commit of the
+// outputs looks for it (framebuffer/interruption.hpp), not a helper waiting for work.
 #pragma once
 
 #include <condition_variable>
@@ -21,19 +23,22 @@ class HelperThreads {
   ~HelperThreads();  // each thread ends once it is between tasks, and is joined
 
   // Runs task() once on each of n threads (started where fewer are kept), and returns at once.
-  // Throws std::logic_error while an earlier task has not been waited for. The task must not
-  // throw: as on a thread of its own, that would end the program.
+  // Throws std::logic_error while an earlier task has not been waited for, and what starting a
+  // thread throws (then no thread runs the task). The task must not throw: as on a thread of its
+  // own, that would end the program.
   void start(unsigned n, std::function<void()> task);
   // Returns once every thread has returned from the task start() gave.
   void wait();
 
   unsigned kept() const;
+  bool busy() const;  // a task started and not yet waited for
 
   // The calling thread's own, kept until that thread ends.
   static HelperThreads& of_this_thread();
 
  private:
   void serve();
+  void keep(unsigned n);  // at least n threads, each waiting for a round
 
   mutable std::mutex mutex_;
   std::condition_variable wake_, finished_;

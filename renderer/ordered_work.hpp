@@ -162,8 +162,11 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
     }
   };
 
-  // The calling thread's helpers (kept from call to call, renderer/helper_threads.hpp), done
-  // before the slots go, also when `use` throws: they stop at their next claim.
+  // The calling thread's helpers (kept from call to call, renderer/helper_threads.hpp), or, in a
+  // call made from a work of another, helpers of its own; done before the slots go, also when
+  // `use` throws: they stop at their next claim.
+  std::optional<HelperThreads> own;
+  HelperThreads& kept = HelperThreads::of_this_thread();
   struct Helpers {
     ordered_work_detail::Shared& s;
     HelperThreads& threads;
@@ -176,7 +179,7 @@ void make_in_parallel_use_in_order(std::size_t count, unsigned threads, const Ma
       s.room.notify_all();
       if (started) threads.wait();
     }
-  } helpers{s, HelperThreads::of_this_thread()};
+  } helpers{s, kept.busy() ? own.emplace() : kept};
   if (const std::size_t n = std::min<std::size_t>(threads, count); n > 1) {
     helpers.threads.start(static_cast<unsigned>(n - 1), help);
     helpers.started = true;

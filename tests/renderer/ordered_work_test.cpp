@@ -149,5 +149,28 @@ TEST(OrderedWork, AWorkHandedBackIsResetThen) {
   EXPECT_EQ(checked, 5u);
 }
 
+// The helpers are the calling thread's, kept from call to call (renderer/helper_threads.hpp); a
+// call made while they are busy, from a work's use, has helpers of its own. Both run through.
+TEST(OrderedWork, ACallFromWithinAnotherHasHelpersOfItsOwn) {
+  std::vector<std::unique_ptr<Square>> outer_spare, inner_spare;
+  std::vector<std::size_t> outer, inner;
+  make_in_parallel_use_in_order<Square>(
+      4, 2, [](std::size_t i, Square& w) { w.of = i; },
+      [&](std::size_t i, std::unique_ptr<Square>& w, const auto&) {
+        EXPECT_EQ(w->of, i);
+        outer.push_back(i);
+        make_in_parallel_use_in_order<Square>(
+            3, 2, [](std::size_t k, Square& v) { v.of = k, v.value = 10 * k; },
+            [&](std::size_t k, std::unique_ptr<Square>& v, const auto&) {
+              EXPECT_EQ(v->value, 10 * k);
+              inner.push_back(k);
+            },
+            inner_spare);
+      },
+      outer_spare);
+  EXPECT_EQ(outer, (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(inner, (std::vector<std::size_t>{0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2}));
+}
+
 }  // namespace
 }  // namespace fb76

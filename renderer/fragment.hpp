@@ -30,8 +30,8 @@ struct LeafCorners {
   std::array<Vec2, 4> uv() const { return {uv0, Vec2(uv0.x, uv1.y), Vec2(uv1.x, uv0.y), uv1}; }
 };
 
-// A scanned centre's corners as another arithmetic computed them (renderer/arith): its pixel's on
-// screen, and their (u, v).
+// A scanned centre's corners in (u, v) as another arithmetic computed them (renderer/arith); on
+// screen they are its pixel's (Fragment::corner_xy()).
 struct PixelCorners {
   std::array<Vec2, 4> uv;
 };

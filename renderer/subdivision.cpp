@@ -1181,9 +1181,7 @@ class Subdivider {
     centre.frame_end = scanned.centre.frame_end, centre.ju = ju, centre.jv = jv;
 #else
     counts_.ops += ::fb76::Fragment::kCornerUvOps;
-    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}, true};
-    const Vec2 c(x + 0.5, y + 0.5);
-    for (std::size_t k = 0; k < 4; ++k) f.on_screen[k] = c + kCorners[k];
+    Fragment f{x, y, uv.x, uv.y, a.eye_depth, {}, {}, true};  // on screen its pixel's corners
     set_corner_uv(f, uv, ju, jv);
 #endif
     emit_in_turn(f);

@@ -28,8 +28,8 @@ struct FragmentOf {
   R u, v;
   R eye_depth;
   std::array<glm::vec<2, R>, 4> corner_uv;
-  std::array<glm::vec<2, R>, 4> on_screen;  // the corners on screen
-  bool scanned;  // a scanned centre's, its pixel's corners (fb76::PixelCorners); else a leaf's (LeafCorners)
+  std::array<glm::vec<2, R>, 4> on_screen;  // a leaf's corners on screen
+  bool scanned;  // a scanned centre: on screen its pixel's corners (fb76::PixelCorners); else a leaf (LeafCorners)
 };
 
 template <class R>

@@ -7,7 +7,9 @@
 #include <sys/resource.h>
 
 #include <cstdint>
+#include <fstream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "support/sanitized.hpp"
@@ -49,17 +51,26 @@ TEST(HostMemory, PicturesAfterTheFirstFaultInNoFreshPages) {
   EXPECT_LT(minor_faults() - before, 100);
 }
 
-TEST(HostMemory, ThePeakGrowsByTheMemoryWritten) {
-  const long before = peak_resident_kib();
-  if (before < 0) GTEST_SKIP() << "the host does not say (no /proc/self/status)";
-  constexpr std::size_t kMore = std::size_t{64} << 20;  // resident at once: the peak holds at least this
+// The process's resident memory now (KiB), or -1.
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+// What the process holds resident and then writes on top of it is held at once: the peak is at
+// least their sum, however high earlier tests of the process took it.
+TEST(HostMemory, ThePeakHoldsWhatWasResidentAndWhatWasWrittenOnTop) {
+  const long resident = resident_kib();
+  if (peak_resident_kib() < 0 || resident < 0) GTEST_SKIP() << "the host does not say (no /proc/self/status)";
+  constexpr std::size_t kMore = std::size_t{64} << 20;
   const std::unique_ptr<std::uint8_t[]> block(new std::uint8_t[kMore]);
   for (std::size_t at = 0; at < kMore; at += 4096) block[at] = static_cast<std::uint8_t>(at >> 12);
   volatile std::uint8_t seen = block[kMore / 2];
   (void)seen;
-  const long after = peak_resident_kib();
-  EXPECT_GE(after, static_cast<long>(kMore >> 10)) << "KiB";
-  EXPECT_GE(after, before);
+  // Less a MiB: the allocator may hand back some of what it held before.
+  EXPECT_GE(peak_resident_kib(), resident + static_cast<long>(kMore >> 10) - 1024) << "KiB";
 }
 
 }  // namespace

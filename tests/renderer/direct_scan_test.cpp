@@ -9,12 +9,14 @@
 #include <map>
 #include <random>
 #include <tuple>
+#include <variant>
 
 #include "emu/band_scheduler.hpp"
 #include "renderer/fragment_shader.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 #include "renderer/subdivision.hpp"
+#include "renderer/subdivision_in.hpp"
 #include "renderer/world_frame.hpp"
 #include "support/scenes.hpp"
 
@@ -331,6 +333,40 @@ TEST(DirectScan, WritesThePixelsOfTheSubdivisionToPixelsInEachArithmetic) {
     }
     EXPECT_EQ(written_differs, 0);
     EXPECT_GT(written, 20000);
+  }
+}
+
+// In another arithmetic a scanned centre's corners are computed in its numbers and come as their
+// (u, v) alone (PixelCorners): on screen they are the pixel's own, exactly. A leaf's come as its
+// corners on screen and its square of parameters.
+TEST(DirectScan, AnotherArithmeticsScannedCentresBringTheirCornersInUVAlone) {
+  const Scene scene = read_scene(fixture("scenes/teapot.toml"));
+  const ScreenScene screen(scene, 512, 512);
+  const PixelWindow window{0, 512, 0, 512};
+  for (const Arithmetic arith : {Arithmetic::fp11, Arithmetic::fixed}) {
+    SCOPED_TRACE(arithmetic_name(arith));
+    int given = 0, leaves = 0, wrong = 0;
+    SubdivisionCounts counts;
+    Fp11Errors errors;
+    for (const ScreenPatchEntry& patch : screen.patches)
+      subdivide_in(
+          arith, patch.screen, window, screen.clip(), default_visits(window), counts, errors,
+          [&](const Fragment& f) {
+            wrong += f.scanned();  // a frame from the screen only in double precision
+            if (std::holds_alternative<PixelCorners>(f.shape)) {
+              ++given;
+              const std::array<Vec2, 4> pixel = {Vec2(f.x, f.y), Vec2(f.x, f.y + 1), Vec2(f.x + 1, f.y),
+                                                 Vec2(f.x + 1, f.y + 1)};
+              wrong += f.corner_xy() != pixel;
+            } else if (const auto* leaf = std::get_if<LeafCorners>(&f.shape)) {
+              ++leaves;
+              wrong += !(leaf->uv0.x < leaf->uv1.x && leaf->uv0.y < leaf->uv1.y);
+            }
+          },
+          SubdivisionEnd::scan);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(given, 20000);
+    EXPECT_GT(leaves, 100);
   }
 }
 

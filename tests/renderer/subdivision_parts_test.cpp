@@ -30,6 +30,7 @@ bool same_bits(const Fragment& a, const Fragment& b) {
   };
   const auto same_vec = [&](Vec2 p, Vec2 q) { return bits(p.x) == bits(q.x) && bits(p.y) == bits(q.y); };
   if (a.x != b.x || a.y != b.y || bits(a.u) != bits(b.u) || bits(a.v) != bits(b.v)) return false;
+  if (a.shape.index() != b.shape.index()) return false;  // the same kind of corners
   if (bits(a.eye_depth) != bits(b.eye_depth)) return false;
   for (std::size_t k = 0; k < 4; ++k)
     if (!same_vec(a.corner_xy()[k], b.corner_xy()[k]) || !same_vec(a.corner_uv()[k], b.corner_uv()[k])) return false;

@@ -23,10 +23,13 @@ bool keep_freed_memory() {
 #endif
 }
 
-long peak_resident_kib() {
+long peak_resident_kib() { return process_status_kib("VmHWM"); }
+
+long process_status_kib(const char* field) {
+  const std::string label = std::string(field) + ":";
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+    if (line.rfind(label, 0) == 0) return std::strtol(line.c_str() + label.size(), nullptr, 10);
   return -1;
 }
 

@@ -19,5 +19,7 @@ bool keep_freed_memory();
 // the host does not say. Its own: not what getrusage or wait4 report for a process started by
 // posix_spawn, which (a vfork) counts the parent's resident memory at the exec as the child's.
 long peak_resident_kib();
+// A field of this process's /proc/self/status in KiB (VmRSS, VmHWM, ...), or -1 where there is none.
+long process_status_kib(const char* field);
 
 }  // namespace fb76

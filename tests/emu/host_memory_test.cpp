@@ -7,9 +7,7 @@
 #include <sys/resource.h>
 
 #include <cstdint>
-#include <fstream>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "support/sanitized.hpp"
@@ -51,18 +49,10 @@ TEST(HostMemory, PicturesAfterTheFirstFaultInNoFreshPages) {
   EXPECT_LT(minor_faults() - before, 100);
 }
 
-// The process's resident memory now (KiB), or -1.
-long resident_kib() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
-
 // What the process holds resident and then writes on top of it is held at once: the peak is at
 // least their sum, however high earlier tests of the process took it.
 TEST(HostMemory, ThePeakHoldsWhatWasResidentAndWhatWasWrittenOnTop) {
-  const long resident = resident_kib();
+  const long resident = process_status_kib("VmRSS");
   if (peak_resident_kib() < 0 || resident < 0) GTEST_SKIP() << "the host does not say (no /proc/self/status)";
   constexpr std::size_t kMore = std::size_t{64} << 20;
   const std::unique_ptr<std::uint8_t[]> block(new std::uint8_t[kMore]);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "emu/host_memory.hpp"
 #include "framebuffer/image_library.hpp"
 #include "framebuffer/output_file.hpp"
 #include "framebuffer/picture_import.hpp"
@@ -289,13 +290,6 @@ TEST(PngFile, RowsAreReadInOrder) {
 
 using test::kSanitized;
 
-long status_kib(const std::string& field) {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
-  return -1;
-}
-
 // How much more memory this process holds at its peak while it does `work` than before (KiB),
 // or -1 where the peak cannot be reset (Linux's clear_refs: 5 resets VmHWM to the present size).
 long peak_growth_kib(const std::function<void()>& work) {
@@ -303,12 +297,12 @@ long peak_growth_kib(const std::function<void()>& work) {
     std::ofstream clear("/proc/self/clear_refs");
     if (!(clear << "5" << std::flush)) return -1;
   }
-  const long before = status_kib("VmRSS");
+  const long before = process_status_kib("VmRSS");
   try {
     work();
   } catch (...) {
   }
-  const long peak = status_kib("VmHWM");
+  const long peak = peak_resident_kib();
   return before < 0 || peak < 0 ? -1 : peak - before;
 }
 

@@ -91,7 +91,7 @@ struct alignas(16) Fragment {
 };
 
 // Every fragment crosses the memory twice on two threads: a larger one costs them time
-// (docs/benchmarks.md).
+// (docs/benchmarks-log.md).
 static_assert(sizeof(Fragment) == 144);
 
 }  // namespace fb76

@@ -4,7 +4,7 @@
 // Elsewhere the same sizes and alignment in ordinary pages. For buffers that are filled soon
 // after they are taken and kept for the process's life: the fragment lists' blocks
 // (renderer/fragment_list.cpp), whose faults were about a third of a render of its own on two
-// threads (docs/benchmarks.md, "A work's blocks in huge pages").
+// threads (docs/benchmarks-log.md, "A work's blocks in huge pages").
 #pragma once
 
 #include <cstddef>

@@ -91,7 +91,7 @@ struct alignas(16) Fragment {
 };
 
 // Every fragment crosses the memory twice on two threads: a larger one costs them time
-// (docs/benchmarks-log.md).
+// (docs/benchmarks-log.md, "Smaller fragments, helper threads kept, the bus's cycles inline").
 static_assert(sizeof(Fragment) == 144);
 
 }  // namespace fb76

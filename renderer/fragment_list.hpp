@@ -6,15 +6,16 @@
 // is the most ever in flight at once, not the sum of each work's most. A list that grew by
 // doubling, each keeping its room, copied its fragments at each step, and in a picture of its own
 // (a render on two threads, not a benchmark's loop) held nearly all of the close-up's fragments
-// at the end; the copies and the first touches of that memory took half its time (2026-12-24,
-// docs/benchmarks-log.md).
+// at the end; the copies and the first touches of that memory took half its time
+// (docs/benchmarks-log.md, "A work's fragments in blocks from one pool").
 //
 // The lists are used again and again, so the lines a list is written into were last read by the
 // other thread, and each line written the ordinary way is first taken back from that thread's
 // cache. On x86-64 a fragment is written with streaming stores, which go to memory without
 // reading the line first. On this project's machine that took 5 to 15 % off the two-thread
 // pictures in one phase of its load and cost 2 to 10 % in another, most likely as its two
-// virtual processors ran apart or shared a cache (docs/benchmarks-log.md, 2026-12-24).
+// virtual processors ran apart or shared a cache (docs/benchmarks-log.md, "Fragments written
+// past the cache, the hull of the net's points, larger scanned pieces").
 // The thread that wrote a list publishes it before handing it over (a Publisher in the scope
 // that writes it): streaming stores are ordered only by a fence.
 #pragma once

@@ -1,6 +1,7 @@
 // Host threads kept from one parallel call to the next (renderer/ordered_work.hpp). A thread
 // started and joined for each picture cost some 44 µs on this machine, and its stack and
-// thread-local buffers were faulted in again every time (docs/benchmarks-log.md); kept, a thread
+// thread-local buffers were faulted in again every time (docs/benchmarks-log.md, "Smaller
+// fragments, helper threads kept, the bus's cycles inline"); kept, a thread
 // waits between calls, and ends with the thread that owns it. The threads block every signal: a
 // signal sent to the process reaches a thread of the program's own, where the commit of the
 // outputs looks for it (framebuffer/interruption.hpp), not a helper waiting for work.

@@ -3,7 +3,8 @@
 // renderer/texture_rows.hpp, renderer/texture_columns.hpp, renderer/texture_reconstruction.hpp,
 // renderer/patch_frames.hpp, renderer/net_projection.hpp, renderer/piece_shape.hpp); eight with
 // AVX-512 (F and DQ) for Newton's lanes and the texture's rows and columns, the kernels that
-// gained from it (docs/benchmarks-log.md). Each is asked of the processor once.
+// gained from it (docs/benchmarks-log.md, "Newton in eight lanes, 32 centres a batch" and "The
+// texture's rows eight side by side"). Each is asked of the processor once.
 #pragma once
 
 namespace fb76 {

@@ -2,7 +2,8 @@
 // first thing a visit of the subdivision does (renderer/subdivision.cpp), 16 divisions in pairs.
 // In SIMD lanes: one point a vector of two, or two points a vector of four with AVX2, which on
 // this project's machine (an AMD EPYC) divides a vector of four in the time of one of two (not
-// so on every processor: docs/benchmarks-log.md). Each quotient is the IEEE one, so the screen
+// so on every processor: docs/benchmarks-log.md, "The small footprints' terms kept, a row in
+// one loop, a visit's projections in lanes"). Each quotient is the IEEE one, so the screen
 // points are the scalar ones bit for bit. The box is what std::min and std::max make of the
 // points in turn, a zero bound taken as +0: which zero they keep depends on the order, and no
 // comparison tells them apart, so both widths give the box bit for bit.

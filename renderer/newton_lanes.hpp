@@ -23,7 +23,8 @@ namespace fb76 {
 // Centres (starts) handed over at once, solved as groups of a vector each whose chains of
 // dependent operations overlap: four groups at eight lanes. 8 until 2026-12-24, when the eight
 // lanes made a batch one group: 32 was 0.94 to 0.97 of that time on one thread, though a scanned
-// centre whose neighbour above is in its own batch starts cold (docs/benchmarks-log.md).
+// centre whose neighbour above is in its own batch starts cold (docs/benchmarks-log.md, "Newton
+// in eight lanes, 32 centres a batch").
 inline constexpr int kNewtonBatch = 32;
 // Where a Newton step may land and go on: within kStepNearPiece of the piece's parameter square
 // (beyond it the centre is another piece's), and, where the piece cannot fold, within kStepInPiece.

@@ -3,8 +3,8 @@
 // lie from the bilinear map of the corners, and whether the control polygon's edges rule out a
 // fold), and the control polygon's lengths along u and v that choose the axis of a split.
 // Written one control point after another these were chains of dependent minima, maxima and
-// sums, about a tenth of the plain teapot's time with the scan (docs/benchmarks-log.md,
-// 2026-12-24).
+// sums, about a tenth of the plain teapot's time with the scan (docs/benchmarks-log.md, "A
+// visit's measures in lanes, and loads that waited for stores").
 //
 // Every answer is the one-point-at-a-time loop's of renderer/subdivision.cpp bit for bit: each
 // lane does a point's operations in the same order, the polygon's lengths are summed in the same

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "emu/band_scheduler.hpp"
 #include "renderer/band_renderer.hpp"
+#include "renderer/subdivision_end.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
 #include "support/scenes.hpp"
@@ -66,17 +68,22 @@ void expect_the_same_counts(const RenderStats& a, const RenderStats& b) {
   }
 }
 
-void expect_same_machine(const std::string& scene_file) {
-  SCOPED_TRACE(scene_file);
-  const Scene scene = read_scene(test::fixture("scenes/" + scene_file));
-  const TracedJob one = traced_job(scene, 1), two = traced_job(scene, 2);
+// One thread against two, and two threads against themselves in a second run: the ordered bus
+// trace, the picture and every count.
+void expect_same_machine(const std::string& scene_file, SubdivisionEnd end = SubdivisionEnd::pixel) {
+  SCOPED_TRACE(scene_file + (end == SubdivisionEnd::scan ? ", the scan" : ""));
+  Scene scene = read_scene(test::fixture("scenes/" + scene_file));
+  scene.subdivision = end;
+  const TracedJob one = traced_job(scene, 1), two = traced_job(scene, 2), again = traced_job(scene, 2);
   EXPECT_GT(one.trace.cycles, 1'000'000u);
-  EXPECT_EQ(one.trace.cycles, two.trace.cycles);
-  EXPECT_EQ(one.trace.hash, two.trace.hash);
-  EXPECT_EQ(one.job.film.intensity, two.job.film.intensity);
-  EXPECT_EQ(one.job.film.depth, two.job.film.depth);
-  expect_the_same_counts(one.job.stats, two.job.stats);
-  EXPECT_EQ(one.job.time.total().nominal, two.job.time.total().nominal);
+  for (const TracedJob* other : {&two, &again}) {
+    EXPECT_EQ(one.trace.cycles, other->trace.cycles);
+    EXPECT_EQ(one.trace.hash, other->trace.hash);
+    EXPECT_EQ(one.job.film.intensity, other->job.film.intensity);
+    EXPECT_EQ(one.job.film.depth, other->job.film.depth);
+    expect_the_same_counts(one.job.stats, other->job.stats);
+    EXPECT_EQ(one.job.time.total().nominal, other->job.time.total().nominal);
+  }
 }
 
 TEST(ParallelRender, PlainTeapotHasTheSameBusTraceOnTwoThreads) { expect_same_machine("teapot.toml"); }
@@ -86,6 +93,17 @@ TEST(ParallelRender, Figure10HasTheSameBusTraceOnTwoThreads) { expect_same_machi
 // Patches that fill much of a band are shared among the threads in parts (renderer/band_renderer.cpp).
 TEST(ParallelRender, TheCloseUpSharedInPartsHasTheSameBusTraceOnTwoThreads) { expect_same_machine("closeup-body.toml"); }
 TEST(ParallelRender, TheMirrorSharedInPartsHasTheSameBusTraceOnTwoThreads) { expect_same_machine("fig5-anamorphic.toml"); }
+
+// The direct scan (renderer/subdivision_end.hpp), the fast path of the benchmarks and the orbit.
+TEST(ParallelRender, PlainTeapotScannedHasTheSameBusTraceOnTwoThreads) {
+  expect_same_machine("teapot.toml", SubdivisionEnd::scan);
+}
+TEST(ParallelRender, Figure10ScannedHasTheSameBusTraceOnTwoThreads) {
+  expect_same_machine("fig10-glazed.toml", SubdivisionEnd::scan);
+}
+TEST(ParallelRender, TheCloseUpScannedHasTheSameBusTraceOnTwoThreads) {
+  expect_same_machine("closeup-body.toml", SubdivisionEnd::scan);
+}
 
 // A band's planes in host memory whose port hashes every word it reads and writes, in order.
 class TracedPort : public FrameBufferPort {

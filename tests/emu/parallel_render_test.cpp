@@ -11,9 +11,9 @@
 
 #include "emu/band_scheduler.hpp"
 #include "renderer/band_renderer.hpp"
-#include "renderer/subdivision_end.hpp"
 #include "renderer/scene_reader.hpp"
 #include "renderer/screen_scene.hpp"
+#include "renderer/subdivision_end.hpp"
 #include "support/scenes.hpp"
 
 namespace fb76 {

@@ -348,7 +348,7 @@ void add_view_command(CLI::App& app) {
       ->check(CLI::IsMember(arithmetic_names()));
   cmd->add_option("--subdivision", o->subdivision,
                   std::string("Where a scene's subdivision stops (default: the scene's, else pixel): ") +
-                      kSubdivisionEndNames + "; scan is several times faster (docs/benchmarks.md)")
+                      kSubdivisionEndNames + "; scan is 1.7 to 5.7 times as fast (docs/benchmarks.md)")
       ->check(CLI::IsMember(subdivision_end_names()));
   cmd->add_option("--band", o->band, "A memory image of a band's planes: which band")->check(CLI::NonNegativeNumber);
   cmd->add_option("--contents", o->contents, "A memory image: 'planes' of a band or the 'display' picture")

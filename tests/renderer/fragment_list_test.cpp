@@ -44,7 +44,8 @@ bool same_bytes(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 bool same(const Fragment& a, const Fragment& b) {
-  return a.x == b.x && a.y == b.y && a.shape.index() == b.shape.index() && same_bytes(a.u, b.u) && same_bytes(a.v, b.v) && same_bytes(a.eye_depth, b.eye_depth) &&
+  return a.x == b.x && a.y == b.y && a.shape.index() == b.shape.index() && same_bytes(a.u, b.u) &&
+         same_bytes(a.v, b.v) && same_bytes(a.eye_depth, b.eye_depth) &&
          same_bytes(a.corner_uv(), b.corner_uv()) && same_bytes(a.corner_xy(), b.corner_xy()) &&
          (a.centre() == nullptr) == (b.centre() == nullptr) &&
          (!a.centre() || (same_bytes(a.centre()->position, b.centre()->position) &&
